@@ -1,0 +1,2 @@
+include(SaboModule)
+sabo_module(NAME mesh DEPS sabo::terrain Gmsh::Gmsh spdlog::spdlog fmt::fmt)

@@ -1,0 +1,77 @@
+#include "terrain/Heightfield.hpp"
+
+#include <algorithm>
+#include <limits>
+
+namespace sabo {
+
+GridSpec GridSpec::covering(const BoundingBox& box, double cell) {
+    GridSpec g;
+    g.cell = cell;
+    g.xmin = std::floor(box.xmin / cell) * cell;
+    g.ymax = std::ceil(box.ymax / cell) * cell;
+    g.nx = std::max(1, static_cast<int>(std::ceil((box.xmax - g.xmin) / cell - 1e-9)));
+    g.ny = std::max(1, static_cast<int>(std::ceil((g.ymax - box.ymin) / cell - 1e-9)));
+    return g;
+}
+
+Heightfield::Heightfield(const GridSpec& grid, Crs crs)
+    : grid_(grid), crs_(std::move(crs)),
+      z_(static_cast<std::size_t>(grid.nx) * grid.ny, std::numeric_limits<float>::quiet_NaN()) {}
+
+std::optional<double> Heightfield::sample(double x, double y) const {
+    // Continuous cell coordinates with centres at integers.
+    const double u = (x - grid_.xmin) / grid_.cell - 0.5;
+    const double v = (grid_.ymax - y) / grid_.cell - 0.5;
+    if (u < -1e-9 || v < -1e-9 || u > grid_.nx - 1 + 1e-9 || v > grid_.ny - 1 + 1e-9)
+        return std::nullopt;
+    int i0 = std::clamp(static_cast<int>(std::floor(u)), 0, std::max(0, grid_.nx - 2));
+    int j0 = std::clamp(static_cast<int>(std::floor(v)), 0, std::max(0, grid_.ny - 2));
+    const int i1 = std::min(i0 + 1, grid_.nx - 1), j1 = std::min(j0 + 1, grid_.ny - 1);
+    const double fu = std::clamp(u - i0, 0.0, 1.0), fv = std::clamp(v - j0, 0.0, 1.0);
+    const double z00 = at(i0, j0), z10 = at(i1, j0), z01 = at(i0, j1), z11 = at(i1, j1);
+    if (std::isnan(z00) || std::isnan(z10) || std::isnan(z01) || std::isnan(z11))
+        return std::nullopt;
+    return (1 - fv) * ((1 - fu) * z00 + fu * z10) + fv * ((1 - fu) * z01 + fu * z11);
+}
+
+std::optional<Vec2> Heightfield::gradient(int i, int j) const {
+    if (!valid(i, j)) return std::nullopt;
+    auto diff = [&](int ia, int ja, int ib, int jb, double& out) {
+        // Central difference where both sides exist, one-sided otherwise.
+        const bool a = ia >= 0 && ja >= 0 && ia < nx() && ja < ny() && valid(ia, ja);
+        const bool b = ib >= 0 && jb >= 0 && ib < nx() && jb < ny() && valid(ib, jb);
+        if (a && b) out = (at(ib, jb) - at(ia, ja)) / (2 * cell());
+        else if (b) out = (at(ib, jb) - at(i, j)) / cell();
+        else if (a) out = (at(i, j) - at(ia, ja)) / cell();
+        else return false;
+        return true;
+    };
+    Vec2 g;
+    double dzdrow = 0;
+    if (!diff(i - 1, j, i + 1, j, g.x) || !diff(i, j - 1, i, j + 1, dzdrow)) return std::nullopt;
+    g.y = -dzdrow;  // rows run southwards
+    return g;
+}
+
+std::size_t Heightfield::validCount() const {
+    return static_cast<std::size_t>(
+        std::count_if(z_.begin(), z_.end(), [](float v) { return !std::isnan(v); }));
+}
+
+std::optional<std::pair<double, double>> Heightfield::range() const {
+    double lo = INFINITY, hi = -INFINITY;
+    for (float v : z_)
+        if (!std::isnan(v)) {
+            lo = std::min<double>(lo, v);
+            hi = std::max<double>(hi, v);
+        }
+    if (lo > hi) return std::nullopt;
+    return std::make_pair(lo, hi);
+}
+
+std::array<double, 6> Heightfield::geoTransform() const {
+    return {grid_.xmin, grid_.cell, 0.0, grid_.ymax, 0.0, -grid_.cell};
+}
+
+}  // namespace sabo

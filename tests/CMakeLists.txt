@@ -1,0 +1,27 @@
+# One Catch2 executable per module (tests/<module>/*.cpp), each test case
+# registered with CTest. Tests find their fixtures through SABO_SOURCE_DIR and
+# the pipeline executable through SABO_PIPELINE_EXE.
+find_package(Catch2 REQUIRED)
+include(Catch)
+
+add_library(sabo_test_main STATIC catch_main.cpp)
+target_link_libraries(sabo_test_main PUBLIC Catch2::Catch2)
+target_compile_definitions(sabo_test_main PUBLIC
+  SABO_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  SABO_PIPELINE_EXE="$<TARGET_FILE:pipeline>")
+target_include_directories(sabo_test_main PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+
+foreach(module terrain mesh solver pipeline)
+  file(GLOB srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/*.cpp)
+  if(srcs)
+    add_executable(test_${module} ${srcs})
+    target_link_libraries(test_${module} PRIVATE sabo_test_main sabo::${module} sabo_warnings)
+    add_dependencies(test_${module} pipeline)
+    catch_discover_tests(test_${module} TEST_PREFIX "${module}: "
+      WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  endif()
+endforeach()
+
+if(SABO_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

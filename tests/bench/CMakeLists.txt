@@ -1,0 +1,8 @@
+# Benchmarks: run by hand, never by ctest. Each bench_*.cpp is one executable.
+file(GLOB benches CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench_*.cpp)
+foreach(src ${benches})
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(${name} ${src})
+  target_link_libraries(${name} PRIVATE sabo::pipeline sabo_warnings)
+  target_compile_definitions(${name} PRIVATE SABO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endforeach()
