@@ -1,11 +1,79 @@
-// pipeline: the sabo command line.
+// pipeline: the sabo command line, one subcommand per stage.
 //   pipeline build-terrain --case data/yohutagawa/case.toml --out runs/yohutagawa
-// Each subcommand is one stage; see README.md.
+//   pipeline schema                      (the case-file reference, Markdown)
+// Exit codes: 0 success, 2 bad input (the message names file, key and value),
+// 1 any other failure.
+#include "pipeline/BuildTerrain.hpp"
+#include "pipeline/CaseSchema.hpp"
+#include "terrain/Error.hpp"
+
 #include <CLI/CLI.hpp>
+#include <omp.h>
+#include <spdlog/spdlog.h>
+
+#include <filesystem>
+#include <iostream>
+
+namespace {
+
+struct CommonOptions {
+    std::string casePath;
+    std::string outDir;
+    std::vector<std::string> overrides;
+    int threads = 0;
+};
+
+void addCaseOptions(CLI::App& sub, CommonOptions& o) {
+    sub.add_option("--case", o.casePath, "Case file (TOML)")->required()->check(CLI::ExistingFile);
+    sub.add_option("--out", o.outDir, "Output folder (default: runs/<case name>)");
+    sub.add_option("--set", o.overrides, "Override a case parameter, key=value (repeatable)");
+    sub.add_option("--threads", o.threads, "OpenMP threads (default: all cores)")->check(CLI::NonNegativeNumber);
+}
+
+sabo::CaseFile loadCase(const CommonOptions& o) {
+    return sabo::CaseFile::load(o.casePath, sabo::caseParameters(), o.overrides);
+}
+
+std::filesystem::path outputDir(const CommonOptions& o, const sabo::CaseFile& cf) {
+    if (!o.outDir.empty()) return o.outDir;
+    std::string name = cf.string("case.name");
+    if (name.empty()) name = std::filesystem::absolute(cf.file()).parent_path().filename().string();
+    return std::filesystem::path("runs") / name;
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
-    CLI::App app{"sabo: debris-flow pipeline (build-terrain, simulate, analyse)"};
+    CLI::App app{"sabo: debris-flow pipeline — build-terrain, simulate, analyse"};
     app.require_subcommand(1);
+    bool verbose = false;
+    app.add_flag("-v,--verbose", verbose, "Debug logging");
+
+    CommonOptions terrain;
+    auto* buildTerrain = app.add_subcommand("build-terrain", "Points + zones → DEM, rasters and meshes");
+    addCaseOptions(*buildTerrain, terrain);
+    auto* schema = app.add_subcommand("schema", "Print the case-file reference (Markdown)");
+
     CLI11_PARSE(app, argc, argv);
+    spdlog::set_pattern("%H:%M:%S %^%l%$ %v");
+    spdlog::set_level(verbose ? spdlog::level::debug : spdlog::level::info);
+
+    try {
+        if (*schema) {
+            std::cout << sabo::schemaMarkdown(sabo::caseParameters());
+            return 0;
+        }
+        if (*buildTerrain) {
+            if (terrain.threads > 0) omp_set_num_threads(terrain.threads);
+            const auto cf = loadCase(terrain);
+            sabo::buildTerrain(cf, {outputDir(terrain, cf)});
+        }
+    } catch (const sabo::InputError& e) {
+        spdlog::error("{}", e.what());
+        return 2;
+    } catch (const std::exception& e) {
+        spdlog::error("{}", e.what());
+        return 1;
+    }
     return 0;
 }

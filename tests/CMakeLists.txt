@@ -16,7 +16,9 @@ foreach(module terrain mesh solver pipeline)
   if(srcs)
     add_executable(test_${module} ${srcs})
     target_link_libraries(test_${module} PRIVATE sabo_test_main sabo::${module} sabo_warnings)
-    add_dependencies(test_${module} pipeline)
+    if(module STREQUAL "pipeline")
+      add_dependencies(test_${module} pipeline)  # end-to-end tests run the executable
+    endif()
     catch_discover_tests(test_${module} TEST_PREFIX "${module}: "
       WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
   endif()

@@ -1,0 +1,72 @@
+#pragma once
+// The case file: TOML validated against declared parameters before any work
+// starts. Every parameter has a key, type, unit, default and valid range
+// (ARCHITECTURE.md principle 5); unknown keys and bad values are errors that
+// name the file, the key and the value. Relative paths are relative to the file.
+#include <filesystem>
+#include <limits>
+#include <map>
+#include <optional>
+#include <string>
+#include <variant>
+#include <vector>
+
+namespace sabo {
+
+enum class ParamType { Number, Integer, String, Boolean, NumberList, Path, Crs, Choice };
+
+using ParamDefault = std::variant<std::monostate, double, long long, bool, std::string, std::vector<double>>;
+
+struct ParamSpec {
+    std::string key;                 // dotted path, e.g. "terrain.cell_size"
+    ParamType type = ParamType::Number;
+    std::string unit = "-";          // SI unit, "-" for dimensionless or text
+    ParamDefault defaultValue;       // monostate: no default
+    std::string defaultText;         // how the default reads in the docs when it is computed
+    double min = -std::numeric_limits<double>::infinity();
+    double max = std::numeric_limits<double>::infinity();
+    bool minExclusive = false;
+    std::vector<std::string> choices;  // for Choice
+    std::size_t listSize = 0;          // for NumberList: required length (0 = any)
+    bool required = false;
+    std::string doc;
+
+    std::string rangeText() const;
+    std::string defaultString() const;
+};
+
+class CaseFile {
+public:
+    // Parses and validates `file` against `schema`. `overrides` are "key=value"
+    // strings (TOML values; bare words are strings) applied before validation.
+    static CaseFile load(const std::filesystem::path& file, const std::vector<ParamSpec>& schema,
+                         const std::vector<std::string>& overrides = {});
+
+    const std::filesystem::path& file() const { return file_; }
+    bool has(const std::string& key) const;  // set in the file (or by an override)
+
+    double number(const std::string& key) const;
+    long long integer(const std::string& key) const;
+    bool boolean(const std::string& key) const;
+    std::string string(const std::string& key) const;     // String, Choice and Crs
+    std::vector<double> numbers(const std::string& key) const;
+    std::filesystem::path path(const std::string& key) const;  // resolved against the file's folder
+    std::optional<double> optionalNumber(const std::string& key) const;
+
+    // "case.toml: terrain.cell_size" for messages raised after loading.
+    std::string where(const std::string& key) const;
+
+private:
+    using Value = std::variant<double, long long, bool, std::string, std::vector<double>>;
+    const Value& value(const std::string& key, ParamType expected) const;
+
+    std::filesystem::path file_;
+    std::map<std::string, ParamSpec> schema_;
+    std::map<std::string, Value> values_;  // validated, defaults filled in
+    std::map<std::string, bool> setInFile_;
+};
+
+// Markdown table of a schema (the README's case-file reference).
+std::string schemaMarkdown(const std::vector<ParamSpec>& schema);
+
+}  // namespace sabo

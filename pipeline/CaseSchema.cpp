@@ -1,0 +1,18 @@
+#include "pipeline/CaseSchema.hpp"
+
+#include "pipeline/BuildTerrain.hpp"
+
+namespace sabo {
+
+std::vector<ParamSpec> caseParameters() {
+    std::vector<ParamSpec> all = {
+        {.key = "case.name", .type = ParamType::String, .defaultText = "the case file's folder name",
+         .doc = "Name of the case, used in reports and figure titles."},
+        {.key = "case.description", .type = ParamType::String, .defaultValue = std::string(),
+         .doc = "Free text describing the case."},
+    };
+    for (auto& p : buildTerrainParameters()) all.push_back(p);
+    return all;
+}
+
+}  // namespace sabo

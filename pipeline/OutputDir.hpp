@@ -1,0 +1,29 @@
+#pragma once
+// Stage outputs are written into DIR/<name>.partial/ and renamed to DIR/<name>/
+// only when the whole stage succeeded, so a failed run never leaves a folder
+// that looks complete (ARCHITECTURE.md principle 7).
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace sabo {
+
+class StagedOutput {
+public:
+    StagedOutput(std::filesystem::path outDir, std::vector<std::string> names);
+    ~StagedOutput();  // removes the .partial folders (and an empty new DIR) unless commit() ran
+    StagedOutput(const StagedOutput&) = delete;
+    StagedOutput& operator=(const StagedOutput&) = delete;
+
+    std::filesystem::path partial(const std::string& name) const;
+    // Replaces DIR/<name> by DIR/<name>.partial for every name.
+    void commit();
+
+private:
+    std::filesystem::path outDir_;
+    std::vector<std::string> names_;
+    bool committed_ = false;
+    bool createdOutDir_ = false;  // removed again on failure when left empty
+};
+
+}  // namespace sabo
