@@ -1,0 +1,61 @@
+#pragma once
+// Scattered points -> continuous surface, on a Delaunay triangulation (CGAL, kept out of
+// this header behind a pimpl). Three interpolants, all exact at the data points:
+//  - NaturalNeighbour: Sibson's natural-neighbour coordinates, C0 (Sibson 1981, "A brief
+//    description of natural neighbour interpolation"); CGAL natural_neighbor_coordinates_2.
+//  - Linear: barycentric interpolation in the containing Delaunay triangle (TIN), C0.
+//  - SibsonC1: Sibson's C1 interpolant with gradients fitted by Sibson's weighted least
+//    squares (Farin 1990; CGAL sibson_c1_interpolation + sibson_gradient_fitting), clamped to
+//    the range of the natural neighbours' values because the C1 term overshoots at breaklines.
+// Outside the convex hull of the points there is no value (nullopt / NaN).
+#include "terrain/Geometry.hpp"
+#include "terrain/Heightfield.hpp"
+#include "terrain/PointCloud.hpp"
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace sabo {
+
+enum class InterpolationMethod { NaturalNeighbour, Linear, SibsonC1 };
+
+std::string toString(InterpolationMethod m);  // "natural_neighbour", "linear", "sibson_c1"
+std::optional<InterpolationMethod> methodFromString(const std::string& name);
+
+class SurfaceInterpolator {
+public:
+    // Triangulates the points (expects cleaned points: finite, no duplicate x/y; later
+    // duplicates are ignored). Throws InputError when the points span no area.
+    explicit SurfaceInterpolator(const PointCloud& cloud);
+    ~SurfaceInterpolator();
+    SurfaceInterpolator(const SurfaceInterpolator&) = delete;
+    SurfaceInterpolator& operator=(const SurfaceInterpolator&) = delete;
+
+    // Value at (x, y); nullopt outside the convex hull. Thread-safe (read-only).
+    std::optional<double> at(double x, double y, InterpolationMethod m) const;
+    // Cell-centre values on `grid`, NaN outside the hull; OpenMP-parallel over rows, each
+    // thread walking from the previous cell's triangle. The result carries the points' CRS.
+    Heightfield grid(const GridSpec& grid, InterpolationMethod m) const;
+
+    BoundingBox hullBox() const;
+    std::vector<Vec2> hull() const;  // convex hull vertices, counter-clockwise
+
+private:
+    struct Impl;
+    std::unique_ptr<Impl> impl_;
+};
+
+struct LeaveOutResult {
+    std::size_t withheld = 0;  // withheld points that lie inside the reduced hull (evaluated)
+    double rmse = 0, maxAbs = 0;
+};
+
+// Cross-validation: withholds round(fraction * n) points chosen at random (std::mt19937
+// seeded with `seed`, so reproducible), builds the surface from the rest and reports the
+// error at the withheld points inside its hull.
+LeaveOutResult leaveOutCheck(const PointCloud& cloud, double fraction, unsigned seed,
+                             InterpolationMethod m);
+
+}  // namespace sabo
