@@ -116,6 +116,30 @@ double Zone::area() const {
     return a;
 }
 
+std::optional<Vec2> Zone::selfIntersection() const {
+    if (kind != GeometryKind::Polygon) return std::nullopt;
+    struct Edge { Vec2 a, b; std::size_t ring, index; };
+    std::vector<Edge> edges;
+    for (std::size_t r = 0; r < rings.size(); ++r)
+        for (std::size_t i = 0; i < rings[r].size(); ++i)
+            edges.push_back({rings[r][i], rings[r][(i + 1) % rings[r].size()], r, i});
+    // Brute force over edge pairs: digitised zones have a few hundred vertices at most.
+    for (std::size_t p = 0; p < edges.size(); ++p)
+        for (std::size_t q = p + 1; q < edges.size(); ++q) {
+            const Edge &e = edges[p], &f = edges[q];
+            if (e.ring == f.ring) {  // neighbours share a vertex, not a crossing
+                const std::size_t n = rings[e.ring].size();
+                if (f.index == e.index + 1 || (e.index == 0 && f.index == n - 1)) continue;
+            }
+            const Vec2 d = e.b - e.a, g = f.b - f.a;
+            const double den = cross(d, g);
+            if (den == 0) continue;
+            const double t = cross(f.a - e.a, g) / den, u = cross(f.a - e.a, d) / den;
+            if (t >= 0 && t <= 1 && u >= 0 && u <= 1) return e.a + t * d;
+        }
+    return std::nullopt;
+}
+
 std::vector<Vec2> Zone::vertices() const {
     switch (kind) {
     case GeometryKind::Point: return {point};
@@ -323,6 +347,10 @@ ZoneSet readZones(const std::filesystem::path& path, const Crs& target) {
             if (geographic) checkLonLat(z, layerCrs);
             if (transform) reproject(z, *transform);
             if (z.kind == GeometryKind::Polygon) orientRings(z);
+            if (auto x = z.selfIntersection())
+                spdlog::warn("{}: the polygon crosses itself at ({:.1f}, {:.1f}); its area and "
+                             "inside tests follow the even-odd rule: check the ring in your GIS",
+                             prefix(z), x->x, x->y);
             if (set.find(z.name))
                 throw InputError(fmt::format("{}: feature name '{}' is used more than once; names "
                                              "must be unique", set.source, z.name));

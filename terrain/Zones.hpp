@@ -50,6 +50,10 @@ struct Zone {
     std::optional<double> optionalNumber(const std::string& key) const;
     // Polygon area (outer minus holes) in CRS units squared; 0 for points and lines.
     double area() const;
+    // Polygons: a point where two edges of the rings cross (a digitising slip such as
+    // swapped vertices); nullopt for simple polygons and for points and lines. Areas and
+    // inside tests of such a polygon follow the shoelace and even-odd rules.
+    std::optional<Vec2> selfIntersection() const;
     // Every vertex of the zone's geometry.
     std::vector<Vec2> vertices() const;
     BoundingBox bounds() const;

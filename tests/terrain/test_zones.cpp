@@ -2,6 +2,8 @@
 // along the centreline, and the GeoPackage round trip.
 #include "TestSupport.hpp"
 #include "terrain/Error.hpp"
+#include "terrain/Interpolate.hpp"
+#include "terrain/PointCloud.hpp"
 #include "terrain/Zones.hpp"
 
 #include <catch2/catch.hpp>
@@ -201,9 +203,32 @@ TEST_CASE("the shipped Yohutagawa zones read with their roles and land on the po
     const Ring& outer = zones.find("source")->rings.at(0);
     CHECK(signedArea(outer) > 0);
     CHECK((outer.front().x != outer.back().x || outer.front().y != outer.back().y));
+
+    // Finding: the deposition ring crosses itself next to the check dam (its two vertices
+    // on the dam line are in swapped order). Reference point from GEOS:
+    //   ogrinfo -dialect sqlite -sql "select IsValidReason(geometry) ..." on the zones
+    //   reprojected by ogr2ogr -t_srs EPSG:32652 -> Self-intersection[552025.382 3141444.049]
+    const auto cross = zones.find("deposition")->selfIntersection();
+    REQUIRE(cross);
+    CHECK(std::hypot(cross->x - 552025.382, cross->y - 3141444.049) < 0.01);
+    for (const Zone& z : zones.zones)
+        if (z.name != "deposition") CHECK_FALSE(z.selfIntersection());
+
     WARN(fmt::format("source area {:.0f} m2, transfer {:.0f} m2, intercept {:.0f} m2, deposition "
                      "{:.0f} m2", zones.find("source")->area(), zones.find("transfer")->area(),
                      zones.find("intercept")->area(), zones.find("deposition")->area()));
+}
+
+TEST_CASE("a self-crossing ring is found where its edges cross", "[zones]") {
+    Zone bowtie;
+    bowtie.kind = GeometryKind::Polygon;
+    bowtie.rings = {{{0, 0}, {10, 0}, {0, 10}, {10, 10}}};  // edges (10,0)-(0,10) and (10,10)-(0,0)
+    const auto x = bowtie.selfIntersection();
+    REQUIRE(x);
+    CHECK(x->x == Approx(5));
+    CHECK(x->y == Approx(5));
+    bowtie.rings = {{{0, 0}, {10, 0}, {10, 10}, {0, 10}}, {{2, 2}, {2, 8}, {8, 8}, {8, 2}}};
+    CHECK_FALSE(bowtie.selfIntersection());  // a square with a hole is simple
 }
 
 TEST_CASE("a valid synthetic case passes validation", "[zones]") {
@@ -380,4 +405,36 @@ TEST_CASE("a single-part multi-geometry is accepted", "[zones]") {
     const Zone& src = *zones.find("src");
     CHECK(src.kind == GeometryKind::Polygon);
     CHECK(src.area() == Approx(0.5 * 80 * 80));
+}
+
+TEST_CASE("Yohutagawa bed slopes agree with the data README", "[zones][yohutagawa]") {
+    // The README states tan(theta) = 35/150 over the 150 m upstream of the check dam
+    // (intercept) and 20/118 over the 118 m below it (deposition). The tolerances allow for
+    // a DEM interpolated from ~10 m spaced points: 3 % on the slope, 3 m on the length.
+    const auto dir = test::sourceDir() / "data/yohutagawa";
+    PointReadOptions opts;
+    opts.crs = "EPSG:32652";
+    PointCloud cloud = readPoints(dir / "points.xyz", opts);
+    cleanPoints(cloud, std::nullopt, "points.xyz");
+    const SurfaceInterpolator surface(cloud);
+    const Heightfield dem = surface.grid(GridSpec::covering(surface.hullBox(), 2.0),
+                                         InterpolationMethod::NaturalNeighbour);
+    ZoneSet zones = readZones(dir / "zones.geojson", cloud.crs);
+    computeBedSlopes(zones, dem);
+    const std::map<std::string, std::pair<double, double>> readme{{"intercept", {35.0 / 150, 150}},
+                                                                  {"deposition", {20.0 / 118, 118}}};
+    for (const auto& [name, expected] : readme) {
+        const Zone& z = *zones.find(name);
+        REQUIRE(z.bedSlope);
+        WARN(fmt::format("{}: bed slope {:.4f} (README {:.4f}), drop {:.2f} m over {:.2f} m "
+                         "(README length {} m)", name, *z.bedSlope, expected.first,
+                         z.elevationDrop, z.thalwegLength, expected.second));
+        CHECK(*z.bedSlope == Approx(expected.first).epsilon(0.03));
+        CHECK(std::abs(z.thalwegLength - expected.second) < 3.0);
+    }
+    // The README's monitoring point sits on the bed at 125 m a.s.l.
+    const Vec2 mp = zones.find("MP")->point;
+    const double zmp = dem.sample(mp.x, mp.y).value();
+    WARN(fmt::format("MP: DEM {:.2f} m, bed_elevation_m {}", zmp, zones.find("MP")->number("bed_elevation_m")));
+    CHECK(std::abs(zmp - 125.0) < 1.0);
 }
