@@ -1,0 +1,107 @@
+#pragma once
+// The SPH solver: particles of any number of materials, rigid triangle walls with
+// penalty contact, kick-drift-kick leapfrog with the adaptive step of PHYSICS.md 7.
+//
+//   Solver s(config, {water});
+//   fillBox(s.particles(), lo, hi, L0, 2, 0, water);
+//   s.addWalls(openBox(boxLo, boxHi, 2));
+//   s.initialize();
+//   while (s.time() < tEnd) s.step();
+//
+// Deterministic: every pass is gather-style (particle i sums its own neighbours in the
+// cell grid's stable order), so a run is bit-identical for any thread count.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "solver/core/Kernel.hpp"
+#include "solver/core/Material.hpp"
+#include "solver/core/Particles.hpp"
+#include "solver/core/SolverConfig.hpp"
+#include "solver/core/TimeStep.hpp"
+#include "solver/fem/RigidSurface.hpp"
+#include "solver/neighbors/CellGrid.hpp"
+
+namespace sabo::solver {
+
+struct StepInfo {
+    std::int64_t step;       // index of the step just taken (1 = first)
+    double time;             // s, after the step
+    double dt;               // s
+    StepCriterion criterion; // what limited dt
+};
+
+// Scalars that, with the particle arrays, make up the full state (for checkpoints).
+struct SolverState {
+    double time = 0.0;
+    std::int64_t step = 0;
+    Vec3 wallImpulse = Vec3::Zero();  // N s, accumulated impulse of walls on particles
+    std::vector<Vec3> partForces;     // N, last evaluation
+};
+
+class Solver {
+public:
+    // Validates config and materials (throws sabo::InputError).
+    Solver(SolverConfig config, std::vector<MaterialParams> materials);
+
+    Particles& particles() { return particles_; }
+    const Particles& particles() const { return particles_; }
+    const SolverConfig& config() const { return config_; }
+    const std::vector<MaterialParams>& materials() const { return materials_; }
+    const Kernel& kernel() const { return kernel_; }
+
+    // Adds rigid walls; their parts are appended to partNames(). Returns the global index
+    // of the surface's first part. Call before initialize().
+    int addWalls(TriangleSurface surface, const std::string& where = "walls");
+    const std::vector<std::string>& partNames() const { return partNames_; }
+    // Force exerted by the particles on each part at the last rate evaluation, N.
+    const std::vector<Vec3>& partForces() const { return state_.partForces; }
+
+    // Checks the particles, computes the rates at t = 0. Call once before step().
+    void initialize();
+    // Continues from a checkpointed state (particle arrays already restored) without
+    // re-evaluating rates, so the run continues bit-identically.
+    void resume(const SolverState& state);
+
+    StepInfo step();
+
+    double time() const { return state_.time; }
+    std::int64_t stepCount() const { return state_.step; }
+    const SolverState& state() const { return state_; }
+    // Pair interactions visited in the last rates pass (for throughput figures).
+    std::int64_t lastPairCount() const { return lastPairs_; }
+
+private:
+    void prepare();  // shared by initialize() and resume()
+
+    // Sub-steps of step(), in order.
+    StepLimit chooseTimeStep() const;
+    void kick(double dt);
+    void drift(double dt);
+    void updateNeighbours();
+    void updatePressure();
+    void updateDeviatoricStress(double dt);
+    void computeRates();
+    void contactWalls(double dt);
+
+    SolverConfig config_;
+    std::vector<MaterialParams> materials_;
+    Kernel kernel_;
+    Particles particles_;
+    CellGrid grid_;
+    std::vector<RigidSurface> walls_;
+    std::vector<int> wallPartOffset_;
+    std::vector<std::string> partNames_;
+    SolverState state_;
+    double dtContact_ = 0.0;
+    bool ready_ = false;
+    std::int64_t lastPairs_ = 0;
+
+    // Per-particle scratch, recomputed every step (sized once).
+    std::vector<double> pOverRho2_, soundSpeed_;
+    std::vector<Sym3> sOverRho2_;
+    std::vector<std::int64_t> pairCount_;
+    std::vector<Vec3> partForceByThread_;  // threads x parts, reduced in thread order
+};
+
+}  // namespace sabo::solver

@@ -1,0 +1,40 @@
+#pragma once
+// Particle state as structure-of-arrays (one std::vector per field), the layout the
+// pair loops stream through. Fields, units:
+//   x position m, v velocity m/s, a acceleration m/s^2 (last evaluated rate, kept for
+//   the first half-kick of the next step and in checkpoints), rho density kg/m^3,
+//   drho density rate kg/m^3/s, p pressure Pa, s deviatoric stress Pa (symmetric,
+//   6 components), epsp accumulated effective plastic strain, m mass kg, material index
+//   into the run's material list, id a stable particle id (survives reordering),
+//   fc wall-contact force on the particle N (last rate evaluation), muEff the effective
+//   viscosity of the last stress update Pa s (enters the viscous step limit).
+#include <cstdint>
+#include <vector>
+
+#include "solver/core/Vec3.hpp"
+
+namespace sabo::solver {
+
+struct Particles {
+    std::vector<Vec3> x, v, a, fc;
+    std::vector<double> rho, drho, p, epsp, m, muEff;
+    std::vector<Sym3> s;
+    std::vector<std::int32_t> material;
+    std::vector<std::int64_t> id;
+
+    std::size_t size() const { return x.size(); }
+    void reserve(std::size_t n);
+    // Appends a particle at rest-state rates; id defaults to the running index.
+    void add(const Vec3& pos, const Vec3& vel, double mass, double density, int materialIndex);
+    // Reorders every field so that new index k holds old particle order[k].
+    // Uses the internal scratch buffers: no allocation once they have grown.
+    void permute(const std::vector<std::uint32_t>& order);
+
+private:
+    std::vector<Vec3> scratchVec_;
+    std::vector<double> scratchReal_;
+    std::vector<Sym3> scratchSym_;
+    std::vector<std::int64_t> scratchInt_;
+};
+
+}  // namespace sabo::solver

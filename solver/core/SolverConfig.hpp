@@ -1,0 +1,43 @@
+#pragma once
+// Run-wide numerical parameters of the SPH solver. SI units; every field documents its
+// default and valid range, and validate() enforces them (the case file maps onto this).
+#include <limits>
+#include <string>
+
+#include "solver/core/Kernel.hpp"
+#include "solver/core/Vec3.hpp"
+
+namespace sabo::solver {
+
+// Particle-to-rigid-surface penalty contact (PHYSICS.md section 5).
+struct ContactParams {
+    double penalty_alpha = 0.1;  // segment penalty scale alpha (LS-DYNA SLSFAC), [0, 10]
+    double sofscl = 0.1;         // soft-constraint scale: K >= SOFSCL m / dt^2, [0, 1]
+    double friction = 0.0;       // Coulomb coefficient mu (SPH-terrain 0 in the paper), [0, 2]
+    double damping_ratio = 0.2;  // eta_c as a fraction of critical damping 2 sqrt(m K), [0, 1]
+};
+
+struct SolverConfig {
+    // 2: plane flow in x-z (y is out of plane and stays 0, 2D kernel normalisation);
+    // 3: full 3D. Particle masses in 2D are per metre of depth (kg/m).
+    int dim = 3;
+    double particle_spacing = 0.0;  // L0, m, > 0 (no default: case-specific)
+    double h_over_L0 = 1.25;        // smoothing length ratio, (1, 1.5] (paper debris case 1.05)
+    KernelType kernel = KernelType::CubicSpline;
+    Vec3 gravity{0.0, 0.0, -9.81};  // m/s^2
+
+    double cfl = 0.25;              // C_cfl in dt = C h / (c_max + |v|_max), (0, 0.5]
+    double dt_max = std::numeric_limits<double>::infinity();  // s, > 0
+    double av_alpha = 0.05;         // Monaghan artificial viscosity alpha, [0, 1]
+    double av_beta = 0.0;           // Monaghan beta, [0, 2] (0 for free-surface flow)
+    double delta_sph = 0.0;         // density diffusion delta (Molteni & Colagrossi), [0, 0.5]; 0 = off
+    ContactParams contact;
+
+    int reorder_interval = 25;      // steps between cell-order sorts of the particle arrays, >= 1
+
+    double smoothingLength() const { return h_over_L0 * particle_spacing; }
+    // Throws sabo::InputError "<where>: <key> must be ... (got ...)".
+    void validate(const std::string& where = "solver") const;
+};
+
+}  // namespace sabo::solver

@@ -1,0 +1,29 @@
+#pragma once
+// A rigid wall as plain triangle arrays, the solver's only view of terrain and structures
+// (the mesh module converts its .msh surfaces into this). Orientation convention: each
+// triangle's normal (b - a) x (c - a) points to the side where particles live; a particle
+// found behind a face is pushed back out along it.
+#include <array>
+#include <string>
+#include <vector>
+
+#include "solver/core/Vec3.hpp"
+
+namespace sabo::solver {
+
+struct TriangleSurface {
+    std::vector<Vec3> nodes;                    // m
+    std::vector<std::array<int, 3>> triangles;  // node indices
+    std::vector<int> part;                      // part index per triangle, into partNames
+    std::vector<std::string> partNames;         // e.g. "terrain", "dam"
+
+    // Throws sabo::InputError naming `where`, the triangle and the bad index or shape.
+    void validate(const std::string& where) const;
+};
+
+// Axis-aligned box walls open at the top (floor, x-, x+, y-, y+ as five parts named
+// "<prefix>floor", ...), normals pointing inwards. For 2D runs (x-z plane) pass dim = 2:
+// the y walls are omitted and the others span y in [lo.y, hi.y] (choose it around 0).
+TriangleSurface openBox(const Vec3& lo, const Vec3& hi, int dim, const std::string& prefix = "");
+
+}  // namespace sabo::solver

@@ -1,0 +1,10 @@
+#pragma once
+// SPH continuity equation (Monaghan 1992; PHYSICS.md section 2), pair contribution:
+//   d rho_i/dt += m_j (v_i - v_j) . grad_i W_ij
+#include "solver/core/Vec3.hpp"
+
+namespace sabo::solver::continuity {
+
+inline double pair(double mj, const Vec3& vij, const Vec3& gradW) { return mj * vij.dot(gradW); }
+
+}  // namespace sabo::solver::continuity

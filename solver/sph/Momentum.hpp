@@ -1,0 +1,16 @@
+#pragma once
+// SPH momentum equation with the full stress sigma = -p I + s (Libersky & Petschek 1991;
+// PHYSICS.md section 2), pair contribution:
+//   dv_i/dt += m_j (sigma_i/rho_i^2 + sigma_j/rho_j^2 - Pi_ij I) . grad_i W_ij
+// Symmetric in i, j, so pair forces cancel: momentum is conserved to round-off.
+#include "solver/core/Vec3.hpp"
+
+namespace sabo::solver::momentum {
+
+// sOverRho2 = s/rho^2 of each particle, pOverRho2 = p/rho^2; piij the artificial viscosity.
+inline Vec3 pair(double mj, double pOverRho2i, double pOverRho2j, const Sym3& sOverRho2i,
+                 const Sym3& sOverRho2j, double piij, const Vec3& gradW) {
+    return mj * ((sOverRho2i + sOverRho2j) * gradW - (pOverRho2i + pOverRho2j + piij) * gradW);
+}
+
+}  // namespace sabo::solver::momentum

@@ -1,0 +1,108 @@
+// Closest point on triangles and binned rigid-surface queries against brute force.
+#include <catch2/catch.hpp>
+#include <random>
+
+#include "solver/fem/ClosestPoint.hpp"
+#include "solver/fem/RigidSurface.hpp"
+#include "terrain/Error.hpp"
+
+using namespace sabo::solver;
+
+TEST_CASE("closest point on a triangle matches dense sampling, in every Voronoi region", "[surface]") {
+    std::mt19937 rng(11);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    const Vec3 a(0, 0, 0), b(1, 0.2, 0.1), c(0.3, 0.9, -0.2);
+    const int n = 300;  // sampling lattice on the triangle
+    int faceHits = 0;
+    for (int trial = 0; trial < 200; ++trial) {
+        const Vec3 p(1.5 * u(rng) + 0.4, 1.5 * u(rng) + 0.4, u(rng));
+        const ClosestPoint cp = closestPointOnTriangle(p, a, b, c);
+        faceHits += cp.feature == TriangleFeature::Face;
+        double best = 1e300;
+        for (int i = 0; i <= n; ++i)
+            for (int j = 0; i + j <= n; ++j) {
+                const Vec3 q = a + (b - a) * (double(i) / n) + (c - a) * (double(j) / n);
+                best = std::min(best, (p - q).norm());
+            }
+        const double d = (p - cp.point).norm();
+        CHECK(d <= best + 1e-12);     // never worse than any sample
+        CHECK(d >= best - 5e-3);      // and within the sampling resolution of the best
+    }
+    CHECK(faceHits > 5);
+    CHECK(faceHits < 190);
+}
+
+TEST_CASE("rigid surface per-part query equals brute force", "[surface]") {
+    // A bumpy "terrain" of two parts plus a vertical wall part.
+    TriangleSurface s;
+    const int n = 12;
+    const double L = 1.0;
+    for (int j = 0; j <= n; ++j)
+        for (int i = 0; i <= n; ++i)
+            s.nodes.emplace_back(i * L / n, j * L / n, 0.05 * std::sin(7.0 * i / n) * std::cos(5.0 * j / n));
+    for (int j = 0; j < n; ++j)
+        for (int i = 0; i < n; ++i) {
+            const int k = j * (n + 1) + i;
+            const int part = i < n / 2 ? 0 : 1;
+            s.triangles.push_back({k, k + 1, k + n + 2});
+            s.triangles.push_back({k, k + n + 2, k + n + 1});
+            s.part.insert(s.part.end(), {part, part});
+        }
+    const int w = static_cast<int>(s.nodes.size());
+    s.nodes.insert(s.nodes.end(), {{0.5, 0, 0}, {0.5, 1, 0}, {0.5, 1, 0.5}, {0.5, 0, 0.5}});
+    s.triangles.push_back({w, w + 1, w + 2});
+    s.triangles.push_back({w, w + 2, w + 3});
+    s.part.insert(s.part.end(), {2, 2});
+    s.partNames = {"left", "right", "wall"};
+
+    const double radius = 0.12;
+    const RigidSurface surf(s, radius);
+    std::mt19937 rng(5);
+    std::uniform_real_distribution<double> u(-0.1, 1.1);
+    int hits = 0, behind = 0;
+    for (int trial = 0; trial < 3000; ++trial) {
+        const Vec3 p(u(rng), u(rng), 0.25 * u(rng) - 0.05);
+        bool seen[3] = {false, false, false};
+        surf.forEachPartHit(p, radius, [&](const SurfaceHit& h) {
+            seen[h.part] = true;
+            const SurfaceHit ref = surf.closestBruteForce(p, h.part);
+            CHECK(h.triangle == ref.triangle);
+            CHECK(h.distance == ref.distance);
+            CHECK((h.normal - ref.normal).norm() < 1e-15);
+            ++hits;
+            behind += h.distance < 0;
+        });
+        for (int part = 0; part < 3; ++part)
+            if (!seen[part]) CHECK(std::abs(surf.closestBruteForce(p, part).distance) >= radius);
+    }
+    INFO(hits << " hits, " << behind << " behind a face");
+    CHECK(hits > 500);
+    CHECK(behind > 20);
+}
+
+TEST_CASE("openBox normals point inwards and bad meshes are rejected", "[surface]") {
+    const TriangleSurface box = openBox({0, 0, 0}, {1, 1, 1}, 3);
+    const RigidSurface s(box, 0.1);
+    int parts = 0;
+    s.forEachPartHit({0.05, 0.05, 0.05}, 0.1, [&](const SurfaceHit& h) {
+        ++parts;
+        CHECK(h.distance == Approx(0.05));
+    });
+    CHECK(parts == 3);  // floor, x-, y- near this corner
+    // (0.5, 0.5) lies on the floor's diagonal edge: the edge pseudo-normal decides the side.
+    s.forEachPartHit({0.5, 0.5, -0.03}, 0.1, [&](const SurfaceHit& h) {
+        CHECK(h.part == 0);
+        CHECK(h.distance == Approx(-0.03));  // below the floor: penetrated
+        CHECK(h.normal.z() == Approx(1.0));
+    });
+    s.forEachPartHit({0.3, 0.6, -0.02}, 0.1, [&](const SurfaceHit& h) {  // face interior
+        CHECK(h.distance == Approx(-0.02));
+        CHECK(h.normal.z() == Approx(1.0));
+    });
+    TriangleSurface bad = box;
+    bad.triangles[3][1] = 999;
+    CHECK_THROWS_AS(RigidSurface(bad, 0.1, "dam.msh"), sabo::InputError);
+    bad = box;
+    bad.part.pop_back();
+    CHECK_THROWS_AS(RigidSurface(bad, 0.1), sabo::InputError);
+}
