@@ -253,17 +253,15 @@ BoundingBox SurfaceInterpolator::hullBox() const {
     return box;
 }
 
-LeaveOutResult leaveOutCheck(const PointCloud& cloud, double fraction, unsigned seed,
-                             InterpolationMethod m) {
-    const std::size_t n = cloud.size();
+std::vector<std::size_t> leaveOutSelection(std::size_t n, double fraction, unsigned seed) {
     const auto k = static_cast<std::size_t>(std::llround(fraction * static_cast<double>(n)));
     if (!(fraction > 0 && fraction < 1) || k == 0 || n - k < 3)
         throw InputError(fmt::format(
             "leave-out check: fraction {} of {} points leaves nothing to withhold or too few to "
             "interpolate (expected 0 < fraction < 1)",
             fraction, n));
-    // Fisher-Yates with our own index draw, so the selection is the same on every platform
-    // (std::shuffle's use of the engine is implementation-defined).
+    // Our own index draw rather than std::shuffle, whose use of the engine is
+    // implementation-defined. r = floor(u32 * (i + 1) / 2^32) is uniform in [0, i].
     std::mt19937 rng(seed);
     std::vector<std::size_t> order(n);
     std::iota(order.begin(), order.end(), 0);
@@ -271,18 +269,27 @@ LeaveOutResult leaveOutCheck(const PointCloud& cloud, double fraction, unsigned 
         const auto r = static_cast<std::size_t>((static_cast<std::uint64_t>(rng()) * (i + 1)) >> 32);
         std::swap(order[i], order[r]);
     }
+    order.resize(k);
+    return order;
+}
+
+LeaveOutResult leaveOutCheck(const PointCloud& cloud, double fraction, unsigned seed,
+                             InterpolationMethod m) {
+    const std::vector<std::size_t> out = leaveOutSelection(cloud.size(), fraction, seed);
+    std::vector<bool> withheld(cloud.size(), false);
+    for (std::size_t i : out) withheld[i] = true;
     PointCloud rest;
     rest.crs = cloud.crs;
-    for (std::size_t t = k; t < n; ++t) {
-        rest.x.push_back(cloud.x[order[t]]);
-        rest.y.push_back(cloud.y[order[t]]);
-        rest.z.push_back(cloud.z[order[t]]);
-    }
+    for (std::size_t i = 0; i < cloud.size(); ++i)
+        if (!withheld[i]) {
+            rest.x.push_back(cloud.x[i]);
+            rest.y.push_back(cloud.y[i]);
+            rest.z.push_back(cloud.z[i]);
+        }
     const SurfaceInterpolator surface(rest);
     LeaveOutResult r;
     double sum2 = 0;
-    for (std::size_t t = 0; t < k; ++t) {
-        const std::size_t i = order[t];
+    for (std::size_t i : out) {
         if (auto v = surface.at(cloud.x[i], cloud.y[i], m)) {
             const double e = *v - cloud.z[i];
             sum2 += e * e;

@@ -52,9 +52,13 @@ struct LeaveOutResult {
     double rmse = 0, maxAbs = 0;
 };
 
-// Cross-validation: withholds round(fraction * n) points chosen at random (std::mt19937
-// seeded with `seed`, so reproducible), builds the surface from the rest and reports the
-// error at the withheld points inside its hull.
+// The points leaveOutCheck withholds: round(fraction * n) distinct indices drawn by a
+// Fisher-Yates shuffle on std::mt19937(seed), identical on every platform. Throws
+// InputError unless 0 < fraction < 1 leaves at least one point out and three in.
+std::vector<std::size_t> leaveOutSelection(std::size_t n, double fraction, unsigned seed);
+
+// Cross-validation: withholds the leaveOutSelection points, builds the surface from the
+// rest and reports the error at the withheld points inside its hull.
 LeaveOutResult leaveOutCheck(const PointCloud& cloud, double fraction, unsigned seed,
                              InterpolationMethod m);
 

@@ -4,6 +4,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <iostream>
@@ -211,4 +212,11 @@ TEST_CASE("leave-out check: exact on a plane, reproducible by seed", "[interpola
     CHECK(a.rmse > 0);
     CHECK(a.maxAbs >= a.rmse);
     CHECK_THROWS_AS(leaveOutCheck(rough, 1.5, 1, InterpolationMethod::Linear), InputError);
+
+    auto sel = leaveOutSelection(1000, 0.05, 7);
+    CHECK(sel == leaveOutSelection(1000, 0.05, 7));
+    CHECK(sel.size() == 50);
+    std::sort(sel.begin(), sel.end());
+    CHECK(std::adjacent_find(sel.begin(), sel.end()) == sel.end());  // distinct
+    CHECK(sel.back() < 1000);
 }

@@ -139,6 +139,34 @@ TEST_CASE("OGR point layer: z from geometry or from a named field, CRS from the 
     CHECK_THAT(msg, Contains("mismatching CRS") && Contains("EPSG:32652") && Contains("EPSG:6668"));
 }
 
+TEST_CASE("OGR shapefile: 2D points with an auto-detected elevation field", "[pointcloud]") {
+    test::ScratchDir dir("pc-shp");
+    const auto path = (dir / "pts.shp").string();
+    {
+        auto ds = gdal::createVector("ESRI Shapefile", path);
+        auto srs = gdal::spatialRef(Crs::fromUserInput("EPSG:6668").wkt());
+        OGRLayer* layer = ds->CreateLayer("pts", &srs, wkbPoint, nullptr);
+        OGRFieldDefn field("Elevation", OFTReal);
+        REQUIRE(layer->CreateField(&field) == OGRERR_NONE);
+        for (int i = 0; i < 4; ++i) {
+            OGRFeature f(layer->GetLayerDefn());
+            OGRPoint p(138.5 + 0.001 * i, 35.25 + 0.002 * i * i);  // lon, lat as GIS stores them
+            f.SetGeometry(&p);
+            if (i != 2) f.SetField("Elevation", 150.0 + i);  // feature 2 has no value
+            REQUIRE(layer->CreateFeature(&f) == OGRERR_NONE);
+        }
+    }
+    auto cloud = readPoints(path, withCrs("EPSG:6668"));
+    REQUIRE(cloud.size() == 4);
+    CHECK(cloud.x[1] == Approx(138.501));
+    CHECK(cloud.y[3] == Approx(35.268));
+    CHECK(cloud.z[1] == 151.0);
+    CHECK(std::isnan(cloud.z[2]));  // a null field is no height: dropped by cleanPoints
+    auto stats = cleanPoints(cloud, std::nullopt, "pts.shp");
+    CHECK(stats.nonFinite == 1);
+    CHECK(stats.kept == 3);
+}
+
 TEST_CASE("raster as points: cell centres, nodata dropped and counted", "[pointcloud]") {
     test::ScratchDir dir("pc-raster");
     const auto path = (dir / "dem.tif").string();
