@@ -8,6 +8,8 @@
 
 #include <cmath>
 #include <fstream>
+#include <functional>
+#include <optional>
 #include <random>
 
 using namespace sabo;
@@ -33,6 +35,26 @@ std::string messageOf(const std::function<void()>& f) {
         return e.what();
     }
     return "(no InputError thrown)";
+}
+
+// Writes a one-layer point file with one real field; `fieldValue` returns nullopt to leave
+// the field null.
+void writePointLayer(const std::string& driver, const std::string& path, const std::string& epsg,
+                     OGRwkbGeometryType type, const std::string& fieldName,
+                     const std::vector<OGRPoint>& points,
+                     const std::function<std::optional<double>(int)>& fieldValue) {
+    auto ds = gdal::createVector(driver, path);
+    auto srs = gdal::spatialRef(Crs::fromUserInput(epsg).wkt());
+    OGRLayer* layer = ds->CreateLayer("points", &srs, type, nullptr);
+    OGRFieldDefn field(fieldName.c_str(), OFTReal);
+    REQUIRE(layer->CreateField(&field) == OGRERR_NONE);
+    for (int i = 0; i < static_cast<int>(points.size()); ++i) {
+        OGRFeature f(layer->GetLayerDefn());
+        OGRPoint p = points[i];
+        f.SetGeometry(&p);
+        if (auto v = fieldValue(i)) f.SetField(fieldName.c_str(), *v);
+        REQUIRE(layer->CreateFeature(&f) == OGRERR_NONE);
+    }
 }
 
 }  // namespace
@@ -109,20 +131,10 @@ TEST_CASE("points: missing file, missing CRS, mismatching CRS", "[pointcloud]") 
 TEST_CASE("OGR point layer: z from geometry or from a named field, CRS from the file", "[pointcloud]") {
     test::ScratchDir dir("pc-ogr");
     const auto path = (dir / "pts.gpkg").string();
-    {
-        auto ds = gdal::createVector("GPKG", path);
-        auto srs = gdal::spatialRef(Crs::fromUserInput("EPSG:32652").wkt());
-        OGRLayer* layer = ds->CreateLayer("points", &srs, wkbPoint25D, nullptr);
-        OGRFieldDefn field("survey_z", OFTReal);
-        REQUIRE(layer->CreateField(&field) == OGRERR_NONE);
-        for (int i = 0; i < 5; ++i) {
-            OGRFeature f(layer->GetLayerDefn());
-            OGRPoint p(551000.0 + i, 3141000.0 + 2 * i, 10.0 * i);
-            f.SetGeometry(&p);
-            f.SetField("survey_z", 100.0 + i);
-            REQUIRE(layer->CreateFeature(&f) == OGRERR_NONE);
-        }
-    }
+    std::vector<OGRPoint> pts;
+    for (int i = 0; i < 5; ++i) pts.emplace_back(551000.0 + i, 3141000.0 + 2 * i, 10.0 * i);
+    writePointLayer("GPKG", path, "EPSG:32652", wkbPoint25D, "survey_z", pts,
+                    [](int i) { return 100.0 + i; });
     auto fromGeom = readPoints(path, {});
     REQUIRE(fromGeom.size() == 5);
     CHECK(fromGeom.crs.epsg() == 32652);
@@ -142,20 +154,10 @@ TEST_CASE("OGR point layer: z from geometry or from a named field, CRS from the 
 TEST_CASE("OGR shapefile: 2D points with an auto-detected elevation field", "[pointcloud]") {
     test::ScratchDir dir("pc-shp");
     const auto path = (dir / "pts.shp").string();
-    {
-        auto ds = gdal::createVector("ESRI Shapefile", path);
-        auto srs = gdal::spatialRef(Crs::fromUserInput("EPSG:6668").wkt());
-        OGRLayer* layer = ds->CreateLayer("pts", &srs, wkbPoint, nullptr);
-        OGRFieldDefn field("Elevation", OFTReal);
-        REQUIRE(layer->CreateField(&field) == OGRERR_NONE);
-        for (int i = 0; i < 4; ++i) {
-            OGRFeature f(layer->GetLayerDefn());
-            OGRPoint p(138.5 + 0.001 * i, 35.25 + 0.002 * i * i);  // lon, lat as GIS stores them
-            f.SetGeometry(&p);
-            if (i != 2) f.SetField("Elevation", 150.0 + i);  // feature 2 has no value
-            REQUIRE(layer->CreateFeature(&f) == OGRERR_NONE);
-        }
-    }
+    std::vector<OGRPoint> pts;  // lon, lat as GIS stores them
+    for (int i = 0; i < 4; ++i) pts.emplace_back(138.5 + 0.001 * i, 35.25 + 0.002 * i * i);
+    writePointLayer("ESRI Shapefile", path, "EPSG:6668", wkbPoint, "Elevation", pts,
+                    [](int i) { return i == 2 ? std::nullopt : std::optional(150.0 + i); });
     auto cloud = readPoints(path, withCrs("EPSG:6668"));
     REQUIRE(cloud.size() == 4);
     CHECK(cloud.x[1] == Approx(138.501));
