@@ -33,7 +33,8 @@ pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 
 # Warnings for our own targets only (third-party headers are SYSTEM).
 add_library(sabo_warnings INTERFACE)
-target_compile_options(sabo_warnings INTERFACE -Wall -Wextra)
+# Designated initialisers that leave members at their defaults are intended.
+target_compile_options(sabo_warnings INTERFACE -Wall -Wextra -Wno-missing-field-initializers)
 
 add_subdirectory(terrain)
 add_subdirectory(mesh)

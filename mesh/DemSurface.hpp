@@ -10,9 +10,9 @@
 
 namespace sabo::mesh {
 
-// Normalised bilinear elevation: the bilinear interpolation of the four cell
-// centres around p (p clamped into the centre-to-centre box of the grid), with
-// the weights of nodata centres dropped and the rest renormalised.
+// Normalised bilinear elevation (Heightfield::ground): the bilinear interpolation
+// of the four cell centres around p (p clamped into the centre-to-centre box of
+// the grid), with the weights of nodata centres dropped and the rest renormalised.
 //  - equals dem.sample(p) wherever that is defined;
 //  - is continuous, and defined everywhere in the union of valid cells (the
 //    cell containing p is valid and carries weight >= 1/4);

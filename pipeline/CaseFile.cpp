@@ -136,8 +136,16 @@ CaseFile CaseFile::load(const std::filesystem::path& file, const std::vector<Par
                                                                            const std::string& prefix) {
         for (const auto& [k, node] : t) {
             const std::string key = prefix.empty() ? std::string(k.str()) : prefix + "." + std::string(k.str());
-            if (node.is_table() && !cf.schema_.count(key)) walk(*node.as_table(), key);
-            else leaves.emplace_back(key, &node);
+            if (node.is_table() && !cf.schema_.count(key)) {
+                // An unknown table is an error even when empty (a misspelt section).
+                const bool known = std::any_of(cf.schema_.begin(), cf.schema_.end(), [&](const auto& s) {
+                    return s.first.rfind(key + ".", 0) == 0;
+                });
+                if (!known) leaves.emplace_back(key, &node);
+                else walk(*node.as_table(), key);
+            } else {
+                leaves.emplace_back(key, &node);
+            }
         }
     };
     walk(root, "");

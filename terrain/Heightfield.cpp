@@ -35,6 +35,36 @@ std::optional<double> Heightfield::sample(double x, double y) const {
     return (1 - fv) * ((1 - fu) * z00 + fu * z10) + fv * ((1 - fu) * z01 + fu * z11);
 }
 
+std::optional<double> Heightfield::ground(double x, double y) const {
+    const Vec2 p{x, y};
+    const Heightfield& dem = *this;
+    const GridSpec& g = dem.grid();
+    const double eps = 1e-9 * g.cell;
+    if (g.nx < 1 || g.ny < 1 || p.x < g.xmin - eps || p.x > g.xmax() + eps || p.y < g.ymin() - eps ||
+        p.y > g.ymax + eps)
+        return std::nullopt;
+    // Continuous centre coordinates (centres at integers), clamped to the centre box.
+    const double u = std::clamp((p.x - g.xmin) / g.cell - 0.5, 0.0, g.nx - 1.0);
+    const double v = std::clamp((g.ymax - p.y) / g.cell - 0.5, 0.0, g.ny - 1.0);
+    const int i0 = std::clamp(static_cast<int>(std::floor(u)), 0, std::max(0, g.nx - 2));
+    const int j0 = std::clamp(static_cast<int>(std::floor(v)), 0, std::max(0, g.ny - 2));
+    const int i1 = std::min(i0 + 1, g.nx - 1), j1 = std::min(j0 + 1, g.ny - 1);
+    const double fu = std::clamp(u - i0, 0.0, 1.0), fv = std::clamp(v - j0, 0.0, 1.0);
+    const int is[4] = {i0, i1, i0, i1}, js[4] = {j0, j0, j1, j1};
+    const double w[4] = {(1 - fu) * (1 - fv), fu * (1 - fv), (1 - fu) * fv, fu * fv};
+    double sw = 0, swz = 0;
+    for (int c = 0; c < 4; ++c) {
+        const float z = dem.at(is[c], js[c]);
+        if (w[c] <= 0 || std::isnan(z)) continue;
+        sw += w[c];
+        swz += w[c] * z;
+    }
+    // A nodata centre at the same index as a valid one (nx or ny == 1) counts once
+    // per occurrence in both sums, so the ratio is unaffected.
+    if (sw <= 1e-12) return std::nullopt;
+    return swz / sw;
+}
+
 std::optional<Vec2> Heightfield::gradient(int i, int j) const {
     if (!valid(i, j)) return std::nullopt;
     auto diff = [&](int ia, int ja, int ib, int jb, double& out) {

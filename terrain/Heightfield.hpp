@@ -50,6 +50,11 @@ public:
     // Bilinear interpolation between cell centres; nullopt outside the grid or
     // where any of the four surrounding centres is nodata.
     std::optional<double> sample(double x, double y) const;
+    // The ground surface over the footprint of the valid cells (what a GIS shows):
+    // equals sample() wherever that is defined; in the outer half cell and beside
+    // nodata, bilinear weights renormalised over the valid surrounding centres.
+    // nullopt outside every valid cell's square.
+    std::optional<double> ground(double x, double y) const;
     // Gradient (dz/dx, dz/dy) by central differences at a cell centre.
     std::optional<Vec2> gradient(int i, int j) const;
 

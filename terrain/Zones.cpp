@@ -390,15 +390,25 @@ std::vector<Vec2> outlinePoints(const Zone& z, double step) {
     return out;
 }
 
+}  // namespace
+
+std::optional<Vec2> firstPointOffTerrain(const Zone& z, const Heightfield& dem) {
+    for (Vec2 p : outlinePoints(z, dem.cell()))
+        if (!dem.ground(p.x, p.y)) return p;
+    return std::nullopt;
+}
+
+namespace {
+
 void requireOnTerrain(const Zone& z, const Heightfield& dem) {
     const GridSpec& g = dem.grid();
-    for (Vec2 p : outlinePoints(z, dem.cell()))
-        if (!dem.sample(p.x, p.y))
-            throw InputError(fmt::format(
-                "{}: point ({:.1f}, {:.1f}) is off the terrain: the DEM has no elevation there "
-                "(DEM cell centres span x {:.1f}..{:.1f}, y {:.1f}..{:.1f} in {})",
-                prefix(z), p.x, p.y, g.centreX(0), g.centreX(g.nx - 1), g.centreY(g.ny - 1),
-                g.centreY(0), dem.crs().label()));
+    if (auto off = firstPointOffTerrain(z, dem); off) {
+        const Vec2 p = *off;
+        throw InputError(fmt::format(
+            "{}: point ({:.1f}, {:.1f}) is off the terrain: it is in no valid DEM cell "
+            "(the DEM spans x {:.1f}..{:.1f}, y {:.1f}..{:.1f} in {}, nodata outside the points' hull)",
+            prefix(z), p.x, p.y, g.xmin, g.xmax(), g.ymin(), g.ymax, dem.crs().label()));
+    }
 }
 
 }  // namespace
@@ -444,15 +454,15 @@ void validateZones(const ZoneSet& zones, const Heightfield& dem) {
     // Suspicious but usable: say so, do not stop.
     for (const Zone* m : zones.withRole(ZoneRole::Monitor)) {
         auto declared = m->optionalNumber("bed_elevation_m");
-        auto ground = dem.sample(m->point.x, m->point.y);
+        auto ground = dem.ground(m->point.x, m->point.y);
         // 2 m: beyond the scatter of a 10 m DEM on a channel bed, the point is misplaced.
         if (declared && ground && std::abs(*declared - *ground) > 2.0)
             spdlog::warn("{}: bed_elevation_m is {} but the DEM gives {:.2f} m there", prefix(*m),
                          *declared, *ground);
     }
     for (const Zone* c : centrelines) {
-        auto z0 = dem.sample(c->line.front().x, c->line.front().y);
-        auto z1 = dem.sample(c->line.back().x, c->line.back().y);
+        auto z0 = dem.ground(c->line.front().x, c->line.front().y);
+        auto z1 = dem.ground(c->line.back().x, c->line.back().y);
         if (z0 && z1 && *z0 < *z1)
             spdlog::warn("{}: the centreline runs uphill ({:.1f} m -> {:.1f} m); it should start at "
                          "the source head", prefix(*c), *z0, *z1);
@@ -533,7 +543,7 @@ void computeBedSlopes(ZoneSet& zones, const Heightfield& dem) {
             spdlog::warn("{}: the centreline leaves and re-enters the zone {} times; the slope is "
                          "taken from first entry to last exit", prefix(z), stretches.size() - 1);
         const Vec2 entry = stretches.front().p0, exit = stretches.back().p1;
-        auto z0 = dem.sample(entry.x, entry.y), z1 = dem.sample(exit.x, exit.y);
+        auto z0 = dem.ground(entry.x, entry.y), z1 = dem.ground(exit.x, exit.y);
         if (!z0 || !z1)
             throw InputError(fmt::format("{}: the centreline enters at ({:.1f}, {:.1f}) and leaves "
                                          "at ({:.1f}, {:.1f}) but the DEM has no elevation there",

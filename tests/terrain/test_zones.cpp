@@ -1,6 +1,7 @@
 // Zones: reading any OGR format with reprojection, validation messages, bed slopes
 // along the centreline, and the GeoPackage round trip.
 #include "TestSupport.hpp"
+#include "YohutagawaData.hpp"
 #include "terrain/Error.hpp"
 #include "terrain/Interpolate.hpp"
 #include "terrain/PointCloud.hpp"
@@ -376,7 +377,7 @@ TEST_CASE("bad zone files give messages naming file, feature, value and expectat
             with("far", feature(R"("name":"far","role":"monitor")",
                                 fmt::format(R"({{"type":"Point","coordinates":{}}})", xy(450, 100)))));
         CHECK_THAT(msg, Contains("feature 'far': point (552450.0, 3141100.0) is off the terrain") &&
-                            Contains("x 552002.0..552398.0, y 3141002.0..3141398.0 in EPSG:32652"));
+                            Contains("x 552000.0..552400.0, y 3141000.0..3141400.0 in EPSG:32652"));
     }
     SECTION("projected coordinates in a GeoJSON without crs member") {
         test::ScratchDir dir("zones");
@@ -411,16 +412,8 @@ TEST_CASE("Yohutagawa bed slopes agree with the data README", "[zones][yohutagaw
     // The README states tan(theta) = 35/150 over the 150 m upstream of the check dam
     // (intercept) and 20/118 over the 118 m below it (deposition). The tolerances allow for
     // a DEM interpolated from ~10 m spaced points: 3 % on the slope, 3 m on the length.
-    const auto dir = test::sourceDir() / "data/yohutagawa";
-    PointReadOptions opts;
-    opts.crs = "EPSG:32652";
-    PointCloud cloud = readPoints(dir / "points.xyz", opts);
-    cleanPoints(cloud, std::nullopt, "points.xyz");
-    const SurfaceInterpolator surface(cloud);
-    const Heightfield dem = surface.grid(GridSpec::covering(surface.hullBox(), 2.0),
-                                         InterpolationMethod::NaturalNeighbour);
-    ZoneSet zones = readZones(dir / "zones.geojson", cloud.crs);
-    computeBedSlopes(zones, dem);
+    const Heightfield dem = test::yohutagawaDem(2.0);
+    const ZoneSet zones = test::yohutagawaZones(dem);
     const std::map<std::string, std::pair<double, double>> readme{{"intercept", {35.0 / 150, 150}},
                                                                   {"deposition", {20.0 / 118, 118}}};
     for (const auto& [name, expected] : readme) {

@@ -1,0 +1,47 @@
+#pragma once
+// The build-terrain preview: one PNG in which an engineer checks at a glance that the
+// case is set up right — hillshaded terrain with contours, every zone and structure in
+// its role's colour with its name, a legend with the key attributes (volumes, porosity,
+// heights, bed slopes), a scale bar, a north arrow, coordinate ticks and the CRS.
+#include "terrain/Contours.hpp"
+#include "terrain/Geometry.hpp"
+#include "terrain/Heightfield.hpp"
+#include "terrain/Zones.hpp"
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace sabo {
+
+using ContourLine = Contour;  // {level, points} in the DEM's CRS (terrain/Contours.hpp)
+
+struct PreviewInput {
+    const Heightfield* dem = nullptr;
+    const Heightfield* hillshade = nullptr;  // 0..255 (0 or NaN = nodata), same grid as dem
+    const std::vector<ContourLine>* contours = nullptr;  // may be null: no contours
+    const ZoneSet* zones = nullptr;                      // may be null: terrain only
+    std::string title;
+    double contourInterval = 0;  // m; every 5th contour is an index contour
+};
+
+// Where things go in the picture. The map frame shows `world` (the DEM's extent joined
+// with the zones' bounds, so a zone hanging off the DEM is visible) north-up at `scale`
+// px per CRS unit: pixel x = mapLeft + (x - world.xmin) * scale,
+//                 pixel y = mapTop + (world.ymax - y) * scale.
+struct PreviewLayout {
+    int width = 0, height = 0;  // image size (px)
+    double mapLeft = 0, mapTop = 0, mapWidth = 0, mapHeight = 0;  // map frame (px)
+    double panelLeft = 0;       // legend panel to the right of the map
+    BoundingBox world;
+    double scale = 1;
+};
+
+PreviewLayout previewLayout(const PreviewInput& in);
+
+// Renders with cairo to `pngPath` (about 1600 px wide), written under a temporary name
+// and renamed at the end. Throws std::invalid_argument for a missing DEM/hillshade or a
+// hillshade on another grid, std::runtime_error when cairo cannot write the file.
+void renderPreview(const PreviewInput& in, const std::filesystem::path& pngPath);
+
+}  // namespace sabo
