@@ -245,6 +245,7 @@ void Solver::contactWalls(double dt) {
                     mine[wallPartOffset_[w] + hit.part] -= fh;  // reaction on the structure
                 });
             }
+            if (config_.dim == 2) f.y() = 0.0;  // plane flow: rounding in the closest point must not push y off 0
             P.fc[i] = f;
             P.a[i] += f / P.m[i];
         }

@@ -1,0 +1,44 @@
+#pragma once
+// The probes file: one CSV row per probe time, the run's time series.
+// Columns (SI; 2D runs are per metre of depth, so J/m, N s/m, N/m):
+//   time_s, step, dt_s, dt_criterion (cfl/force/viscous/contact/maximum),
+//   kinetic_energy_J, momentum_x_Ns, momentum_y_Ns, momentum_z_Ns,
+//   then per wall part: <part>_fx_N, <part>_fy_N, <part>_fz_N, the force of the particles
+//   on the part averaged over the interval since the previous row (impulse / interval),
+//   which is what a load cell would read, not the noisy force of one step.
+// Numbers are written with 17 significant digits, so a resumed run reproduces the rows
+// of an uninterrupted one character for character.
+#include <cstdint>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "solver/core/Vec3.hpp"
+
+namespace sabo::solver::io {
+
+struct ProbeRow {
+    double time = 0.0, dt = 0.0;
+    std::int64_t step = 0;
+    std::string criterion;
+    double kineticEnergy = 0.0;
+    Vec3 momentum = Vec3::Zero();
+    std::vector<Vec3> partForces;
+};
+
+class ProbeFile {
+public:
+    // Fresh: writes the header. keepUpToStep >= 0: continues an existing file, keeping the
+    // header and the rows with step <= keepUpToStep (later rows came after the checkpoint).
+    ProbeFile(const std::filesystem::path& file, const std::vector<std::string>& partNames,
+              std::int64_t keepUpToStep = -1);
+    void write(const ProbeRow& row);  // flushed at once
+
+private:
+    std::filesystem::path file_;
+    std::size_t parts_;
+    std::ofstream out_;
+};
+
+}  // namespace sabo::solver::io

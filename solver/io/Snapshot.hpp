@@ -1,0 +1,75 @@
+#pragma once
+// Particle snapshots: one HDF5 file per output time (snapshots/particles_NNNNNN.h5), so a
+// crash can never corrupt earlier snapshots, plus one XDMF 3 file listing them as a
+// temporal collection of polyvertex grids, which ParaView opens directly (Xdmf3 reader).
+//
+// Datasets of a snapshot file (n particles, SI units; attributes time s, step, dimension,
+// materials = material names joined by ','):
+//   position           float64 n x 3   m (2D runs: x-z plane, y = 0)
+//   velocity           float32 n x 3   m/s
+//   density            float32 n       kg/m^3
+//   pressure           float32 n       Pa
+//   deviatoric_stress  float32 n x 6   Pa, VTK Tensor6 order xx yy zz xy yz xz
+//   plastic_strain     float32 n       -
+//   mass               float64 n       kg (2D: kg per metre of depth)
+//   contact_force      float32 n x 3   N, wall contact force on the particle
+//   material           int32   n       index into `materials`
+//   id                 int64   n       stable particle id (arrays are in cell order)
+// Positions and masses stay double (UTM coordinates need it; mass sums stay exact);
+// the rest is float to halve the size: snapshots are for viewing and analysis, the
+// bit-exact state lives in the checkpoint.
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "solver/core/Particles.hpp"
+
+namespace sabo::solver::io {
+
+struct SnapshotInfo {
+    std::filesystem::path file;  // relative to the XDMF file's folder
+    double time = 0.0;           // s
+    std::int64_t step = 0;
+    std::size_t count = 0;       // particles
+};
+
+void writeSnapshot(const std::filesystem::path& file, const Particles& p, double time, std::int64_t step, int dim,
+                   const std::vector<std::string>& materialNames);
+
+struct Snapshot {
+    double time = 0.0;
+    std::int64_t step = 0;
+    int dim = 3;
+    std::vector<std::string> materialNames;
+    // x, v, rho, p, s, epsp, m, fc, material, id filled; a, drho, muEff zero.
+    Particles particles;
+};
+Snapshot readSnapshot(const std::filesystem::path& file);
+
+// Writes the XDMF index of `snapshots` (via a temporary file and rename, so a reader
+// never sees half a file).
+void writeXdmf(const std::filesystem::path& xdmfFile, const std::vector<SnapshotInfo>& snapshots);
+
+// The series of one run: snapshots/particles_<index>.h5 below `dir`, indexed in `dir`/
+// particles.xdmf, rewritten after every snapshot.
+class SnapshotSeries {
+public:
+    SnapshotSeries(std::filesystem::path dir, int dim, std::vector<std::string> materialNames);
+    // Continues a series: keeps the first `count` snapshots found in dir (read back from
+    // their files) and deletes later ones (written after the checkpoint we resume from).
+    void resumeAfter(std::size_t count);
+
+    void write(const Particles& p, double time, std::int64_t step);
+    const std::vector<SnapshotInfo>& snapshots() const { return list_; }
+    std::filesystem::path xdmfFile() const { return dir_ / "particles.xdmf"; }
+
+private:
+    std::filesystem::path fileName(std::size_t index) const;
+    std::filesystem::path dir_;
+    int dim_;
+    std::vector<std::string> materialNames_;
+    std::vector<SnapshotInfo> list_;
+};
+
+}  // namespace sabo::solver::io
