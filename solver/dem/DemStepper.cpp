@@ -1,0 +1,244 @@
+#include "solver/dem/DemStepper.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <stdexcept>
+#include <string>
+
+#include "solver/dem/GrainContact.hpp"
+#include "terrain/Error.hpp"
+
+namespace sabo::solver::dem {
+
+DemStepper::DemStepper(DemParams params, std::vector<GrainMaterial> materials)
+    : params_(std::move(params)), materials_(std::move(materials)) {
+    params_.validate("dem");
+    if (materials_.empty()) throw InputError("dem: at least one grain material is required");
+    for (const auto& m : materials_) {
+        m.validate("");
+        bulk_.push_back(m.bulkModulus());
+    }
+}
+
+int DemStepper::addWalls(TriangleSurface surface, const std::string& where) {
+    if (ready_) throw std::logic_error("DemStepper::addWalls after initialize()");
+    surface.validate(where);
+    const int first = static_cast<int>(partNames_.size());
+    wallPartOffset_.push_back(first);
+    partNames_.insert(partNames_.end(), surface.partNames.begin(), surface.partNames.end());
+    pendingWalls_.push_back(std::move(surface));
+    pendingWhere_.push_back(where);
+    return first;
+}
+
+void DemStepper::initialize() {
+    Grains& G = grains_;
+    const std::size_t n = G.size();
+    for (std::size_t i = 0; i < n; ++i) {
+        const std::string what = "grain " + std::to_string(G.id[i]);
+        if (!(G.radius[i] > 0.0) || !(G.m[i] > 0.0) || !(G.inertia[i] > 0.0))
+            throw InputError(what + ": radius, mass and inertia must be > 0 (got radius " +
+                             std::to_string(G.radius[i]) + " m)");
+        if (G.material[i] < 0 || G.material[i] >= static_cast<int>(materials_.size()))
+            throw InputError(what + ": material index " + std::to_string(G.material[i]) + " must be in [0, " +
+                             std::to_string(materials_.size()) + ")");
+        if (!G.x[i].allFinite() || !G.v[i].allFinite()) throw InputError(what + ": position and velocity must be finite");
+    }
+    rMax_ = G.maxRadius();
+    skin_ = params_.skin * rMax_;
+    const double query = rMax_ > 0.0 ? rMax_ : 1.0;
+    walls_.clear();
+    for (std::size_t w = 0; w < pendingWalls_.size(); ++w) walls_.emplace_back(pendingWalls_[w], query, pendingWhere_[w]);
+    partForce_.assign(partNames_.size(), Vec3::Zero());
+    partImpulse_.assign(partNames_.size(), Vec3::Zero());
+    history_.reset(n);
+    wallHitPart_.assign(n * maxWallHits, -1);
+    wallHitForce_.assign(n * maxWallHits, Vec3::Zero());
+    contactDuration_ = estimateContactDuration();
+    xAtBuild_.clear();
+    ready_ = true;
+    forcesValid_ = false;
+    rebuildNeighboursIfNeeded();
+}
+
+double DemStepper::estimateContactDuration() const {
+    // omega^2 = K_n / m_eff <= min(a_k, a_l) (1/m_k + 1/m_l) <= 2 max_k a_k / m_k with
+    // a = NORMK K R (or |NORMK|): a bound for every possible pair. Walls: K_c / m_k.
+    const Grains& G = grains_;
+    double maxSegment = 0.0;  // largest A / l_max of any wall triangle
+    for (const auto& w : walls_)
+        for (std::size_t t = 0; t < w.mesh().triangles.size(); ++t)
+            maxSegment = std::max(maxSegment, w.triangleArea(int(t)) / w.triangleMaxEdge(int(t)));
+    double omega2 = 0.0;
+    for (std::size_t i = 0; i < G.size(); ++i) {
+        const double k = bulk_[G.material[i]];
+        const double a = params_.normk < 0.0 ? -params_.normk : params_.normk * k * G.radius[i];
+        omega2 = std::max(omega2, 2.0 * a / G.m[i]);
+        if (!walls_.empty()) {
+            const double kw = params_.wall.stiffness > 0.0 ? params_.wall.stiffness
+                                                           : params_.wall.penalty_alpha * k * maxSegment;
+            omega2 = std::max(omega2, kw / G.m[i]);
+        }
+    }
+    return omega2 > 0.0 ? std::numbers::pi / std::sqrt(omega2) : std::numeric_limits<double>::infinity();
+}
+
+int DemStepper::advance(double dt, int substeps) {
+    if (!ready_) throw std::logic_error("DemStepper::advance before initialize()");
+    if (!(dt > 0.0)) throw std::invalid_argument("DemStepper::advance: dt must be > 0");
+    int n = substeps;
+    if (n <= 0) {
+        const double c = criticalStep();
+        n = std::isfinite(c) ? std::max(1, static_cast<int>(std::ceil(dt / c * (1.0 - 1e-12)))) : 1;
+    }
+    const double h = dt / n;
+    std::fill(partImpulse_.begin(), partImpulse_.end(), Vec3::Zero());
+    if (!forcesValid_) computeForces(h);
+    std::fill(partImpulse_.begin(), partImpulse_.end(), Vec3::Zero());
+    for (int s = 0; s < n; ++s) {
+        kick(0.5 * h);
+        drift(h);
+        rebuildNeighboursIfNeeded();
+        computeForces(h);
+        kick(0.5 * h);
+        ++substeps_;
+    }
+    time_ += dt;
+    for (std::size_t p = 0; p < partForce_.size(); ++p) partForce_[p] = partImpulse_[p] / dt;
+    return n;
+}
+
+void DemStepper::kick(double h) {
+    Grains& G = grains_;
+    const Vec3 g = params_.gravity;
+    forEachParticle(G.size(), [&](std::size_t i) {
+        G.v[i] += h * ((G.f[i] + G.fExt[i]) / G.m[i] + g);
+        G.w[i] += h * (G.torque[i] / G.inertia[i]);
+    });
+}
+
+void DemStepper::drift(double h) {
+    Grains& G = grains_;
+    forEachParticle(G.size(), [&](std::size_t i) { G.x[i] += h * G.v[i]; });
+}
+
+void DemStepper::rebuildNeighboursIfNeeded() {
+    Grains& G = grains_;
+    bool rebuild = xAtBuild_.size() != G.size();
+    if (!rebuild) {
+        const double limit2 = 0.25 * skin_ * skin_;
+        for (std::size_t i = 0; i < G.size() && !rebuild; ++i) rebuild = (G.x[i] - xAtBuild_[i]).squaredNorm() > limit2;
+    }
+    if (!rebuild || G.size() == 0) return;
+    grid_.build(G.x, 2.0 * rMax_ + skin_);
+    xAtBuild_ = G.x;
+    ++rebuilds_;
+}
+
+double DemStepper::wallStiffness(std::size_t wall, int triangle, std::size_t i, double h) const {
+    const DemWallParams& p = params_.wall;
+    if (p.stiffness > 0.0) return p.stiffness;
+    const RigidSurface& s = walls_[wall];
+    const double segment = p.penalty_alpha * bulk_[grains_.material[i]] * s.triangleArea(triangle) / s.triangleMaxEdge(triangle);
+    return std::max(segment, p.sofscl * grains_.m[i] / (h * h));
+}
+
+void DemStepper::computeForces(double h) {
+    Grains& G = grains_;
+    vNow_.resize(G.size());
+    wNow_.resize(G.size());
+    const Vec3 g = params_.gravity;
+    const double half = forcesValid_ ? 0.5 * h : 0.0;  // no old rate before the first pass
+    forEachParticle(G.size(), [&](std::size_t i) {
+        vNow_[i] = G.v[i] + half * ((G.f[i] + G.fExt[i]) / G.m[i] + g);
+        wNow_[i] = G.w[i] + half * (G.torque[i] / G.inertia[i]);
+    });
+    while (!contactPass(h)) history_.grow();
+    history_.commit();
+    // Reaction on the structures, summed in grain order (deterministic).
+    for (std::size_t i = 0; i < G.size(); ++i)
+        for (int s = 0; s < G.wallContacts[i]; ++s)
+            partImpulse_[wallHitPart_[i * maxWallHits + s]] -= h * wallHitForce_[i * maxWallHits + s];
+    forcesValid_ = true;
+}
+
+bool DemStepper::contactPass(double h) {
+    Grains& G = grains_;
+    const DemParams& P = params_;
+    const double zn = P.ndamp, zt = P.tdamp, zw = P.wall.damping;
+    bool complete = true, tooManyWallHits = false;
+    forEachParticle(G.size(), [&](std::size_t i) {
+        history_.beginRow(i);
+        Vec3 f = Vec3::Zero(), tq = Vec3::Zero();
+        int grainContacts = 0, wallHits = 0;
+        bool rowOk = true;
+        const double ri = G.radius[i], ki = bulk_[G.material[i]];
+        grid_.forEachNear(G.x, G.x[i], ri + rMax_, [&](std::uint32_t j, const Vec3& d, double r2) {
+            const double rsum = ri + G.radius[j];
+            if (j == i || !(r2 < rsum * rsum) || r2 == 0.0) return;
+            const double r = std::sqrt(r2);
+            const double mEff = effectiveMass(G.m[i], G.m[j]);
+            ContactCoefficients c;
+            c.kn = normalStiffness(P.normk, ki, ri, bulk_[G.material[j]], G.radius[j]);
+            c.etan = dampingCoefficient(zn, mEff, c.kn);
+            c.ks = P.sheark * c.kn;
+            c.etas = dampingCoefficient(zt, mEff, c.ks);
+            c.mu = P.friction;
+            c.muR = P.rolling_friction;
+            c.rEff = (ri * G.radius[j]) / (ri + G.radius[j]);
+            c.iEff = (G.inertia[i] * G.inertia[j]) / (G.inertia[i] + G.inertia[j]);
+            const ContactKinematics k{-d / r, rsum - r, ri, G.radius[j], {G.v[i] - G.v[j], G.w[i], G.w[j]},
+                                      {vNow_[i] - vNow_[j], wNow_[i], wNow_[j]}};
+            const ContactResult res = evaluateContact(k, c, history_.previous(i, G.id[j]), h);
+            rowOk = history_.record(i, G.id[j], res.spring) && rowOk;
+            f += res.force;
+            tq += res.torque;
+            ++grainContacts;
+        });
+        for (std::size_t w = 0; w < walls_.size(); ++w) {
+            walls_[w].forEachPartHit(G.x[i], ri, [&](const SurfaceHit& hit) {
+                const double overlap = ri - hit.distance;
+                if (!(overlap > 0.0)) return;
+                const int part = wallPartOffset_[w] + hit.part;
+                ContactCoefficients c;
+                c.kn = wallStiffness(w, hit.triangle, i, h);
+                c.etan = dampingCoefficient(zw, G.m[i], c.kn);
+                c.ks = P.wall.sheark * c.kn;
+                c.etas = dampingCoefficient(zw, G.m[i], c.ks);
+                c.mu = P.wall.friction;
+                c.muR = P.wall.rolling_friction;
+                c.rEff = ri;
+                c.iEff = G.inertia[i];
+                const ContactKinematics k{-hit.normal, overlap, ri, 0.0, {G.v[i], G.w[i], Vec3::Zero()},
+                                          {vNow_[i], wNow_[i], Vec3::Zero()}};
+                const ContactResult res = evaluateContact(k, c, history_.previous(i, wallKey(part)), h);
+                rowOk = history_.record(i, wallKey(part), res.spring) && rowOk;
+                f += res.force;
+                tq += res.torque;
+                if (wallHits == maxWallHits) {  // cannot throw inside the parallel loop
+#pragma omp atomic write
+                    tooManyWallHits = true;
+                    return;
+                }
+                wallHitPart_[i * maxWallHits + wallHits] = part;
+                wallHitForce_[i * maxWallHits + wallHits] = res.force;
+                ++wallHits;
+            });
+        }
+        G.f[i] = f;
+        G.torque[i] = tq;
+        G.contacts[i] = grainContacts;
+        G.wallContacts[i] = wallHits;
+        if (!rowOk) {
+#pragma omp atomic write
+            complete = false;
+        }
+    });
+    if (tooManyWallHits)
+        throw std::runtime_error("dem: a grain touches more than " + std::to_string(maxWallHits) + " wall parts");
+    return complete;
+}
+
+}  // namespace sabo::solver::dem

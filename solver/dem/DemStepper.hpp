@@ -1,0 +1,98 @@
+#pragma once
+// Advances DEM grains (PHYSICS.md sections 3 and 5) by a given time, sub-cycling with
+// kick-drift-kick leapfrog steps of at most step_fraction x the shortest contact duration,
+// so the grains can ride inside one (longer) SPH step:
+//
+//   DemStepper dem(params, {gravel});
+//   dem.grains().add(x, v, radius, density, 0);
+//   dem.addWalls(openBox(lo, hi, 3));
+//   dem.initialize();
+//   dem.advance(dtSph);                 // as many sub-steps as t_c demands
+//   dem.advance(dtSph, 10);             // or a fixed count
+//
+// Grain-grain and grain-wall pairs are found by a cell grid with a skin (rebuilt when a
+// grain has moved half the skin); the contact laws live in GrainContact.hpp. The force pass is
+// gather-style (each grain sums its own contacts in the grid's stable order, and keeps its
+// own copy of every tangential spring), so results are bit-identical for any thread count.
+// External forces (drag, buoyancy) go into grains().fExt before advance().
+#include <string>
+#include <vector>
+
+#include "solver/dem/ContactHistory.hpp"
+#include "solver/dem/DemParams.hpp"
+#include "solver/dem/Grains.hpp"
+#include "solver/fem/RigidSurface.hpp"
+#include "solver/neighbors/CellGrid.hpp"
+
+namespace sabo::solver::dem {
+
+class DemStepper {
+public:
+    // Validates params and materials (throws sabo::InputError).
+    DemStepper(DemParams params, std::vector<GrainMaterial> materials);
+
+    Grains& grains() { return grains_; }
+    const Grains& grains() const { return grains_; }
+    const DemParams& params() const { return params_; }
+    const std::vector<GrainMaterial>& materials() const { return materials_; }
+
+    // Adds rigid walls; returns the global index of their first part. Call before initialize().
+    int addWalls(TriangleSurface surface, const std::string& where = "walls");
+    const std::vector<std::string>& partNames() const { return partNames_; }
+    // Mean force of the grains on each part over the last advance(), N.
+    const std::vector<Vec3>& partForces() const { return partForce_; }
+
+    // Checks the grains (radius, mass, material), builds walls and neighbour grid.
+    void initialize();
+
+    // Shortest undamped contact duration any contact can have (a bound over all pairs and
+    // walls; the soft-constraint wall stiffness scales with the step and is always stable),
+    // and the largest stable sub-step step_fraction x t_c, s.
+    double contactDuration() const { return contactDuration_; }
+    double criticalStep() const { return params_.step_fraction * contactDuration_; }
+
+    // Advances by dt in `substeps` equal steps (0: as many as criticalStep() requires).
+    // Returns the number of sub-steps taken.
+    int advance(double dt, int substeps = 0);
+
+    double time() const { return time_; }
+    std::int64_t substepCount() const { return substeps_; }
+    std::int64_t rebuildCount() const { return rebuilds_; }
+    const ContactHistory& history() const { return history_; }
+
+private:
+    void rebuildNeighboursIfNeeded();
+    void computeForces(double h);
+    bool contactPass(double h);  // false if a history row overflowed
+    void kick(double h);
+    void drift(double h);
+    double wallStiffness(std::size_t wall, int triangle, std::size_t i, double h) const;
+    double estimateContactDuration() const;
+
+    DemParams params_;
+    std::vector<GrainMaterial> materials_;
+    std::vector<double> bulk_;  // per material
+    Grains grains_;
+    std::vector<TriangleSurface> pendingWalls_;
+    std::vector<std::string> pendingWhere_;
+    std::vector<RigidSurface> walls_;
+    std::vector<int> wallPartOffset_;
+    std::vector<std::string> partNames_;
+    std::vector<Vec3> partForce_, partImpulse_;
+
+    CellGrid grid_;
+    std::vector<Vec3> xAtBuild_;
+    std::vector<Vec3> vNow_, wNow_;  // velocities predicted at the force time (GrainContact.hpp)
+    double rMax_ = 0.0, skin_ = 0.0;
+    ContactHistory history_;
+
+    static constexpr int maxWallHits = 16;  // per grain per pass
+    std::vector<int> wallHitPart_;
+    std::vector<Vec3> wallHitForce_;
+
+    double contactDuration_ = 0.0, time_ = 0.0;
+    std::int64_t substeps_ = 0, rebuilds_ = 0;
+    bool ready_ = false, forcesValid_ = false;
+};
+
+}  // namespace sabo::solver::dem
