@@ -8,7 +8,6 @@
 
 #include <catch2/catch.hpp>
 
-#include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <functional>
@@ -211,7 +210,7 @@ TEST_CASE("terrain mesh rejects bad options and empty DEMs", "[mesh][terrain]") 
     CHECK_THROWS_WITH(meshTerrain(empty, TerrainMeshOptions{}), Catch::Contains("no valid cells"));
 }
 
-TEST_CASE("terrain mesh of an 820 x 660 m, 1 m-cell DEM at 2 m / 6 m (timing)", "[mesh][terrain][timing]") {
+TEST_CASE("terrain mesh of an 820 x 660 m, 1 m-cell DEM at 2 m / 6 m", "[mesh][terrain]") {
     // Valley-like surface on the Yohutagawa extent, with an irregular valid area
     // (an ellipse) and a sinuous thalweg.
     auto valley = [](double x, double y) { return 230 - 0.22 * x + 0.0008 * (y - 330) * (y - 330); };
@@ -226,11 +225,9 @@ TEST_CASE("terrain mesh of an 820 x 660 m, 1 m-cell DEM at 2 m / 6 m (timing)", 
     o.flowPathWidth = 60;
     for (int k = 0; k <= 20; ++k)
         o.flowPath.push_back({dem.grid().xmin + 20 + 39 * k, dem.grid().ymin() + 330 + 60 * std::sin(0.5 * k)});
-    const auto t0 = std::chrono::steady_clock::now();
     const SurfaceMesh m = meshTerrain(dem, o);
-    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     const double rel = std::abs(m.planArea(0) - dem.validArea()) / dem.validArea();
-    WARN("820 x 660 m DEM at 2 m / 6 m: " << seconds << " s, " << m.nodes.size() << " nodes, " << m.triangles.size()
+    WARN("820 x 660 m DEM at 2 m / 6 m: " << m.nodes.size() << " nodes, " << m.triangles.size()
                                           << " triangles, plan area " << m.planArea(0) << " m2 vs valid "
                                           << dem.validArea() << " m2 (relative " << rel << ")");
     CHECK(rel < 1e-5);
