@@ -8,6 +8,7 @@
 #include <string>
 
 #include "solver/dem/GrainContact.hpp"
+#include "solver/dem/GrainLoop.hpp"
 #include "terrain/Error.hpp"
 
 namespace sabo::solver::dem {
@@ -113,7 +114,7 @@ int DemStepper::advance(double dt, int substeps) {
 void DemStepper::kick(double h) {
     Grains& G = grains_;
     const Vec3 g = params_.gravity;
-    forEachParticle(G.size(), [&](std::size_t i) {
+    forEachGrain(G.size(), [&](std::size_t i) {
         G.v[i] += h * ((G.f[i] + G.fExt[i]) / G.m[i] + g);
         G.w[i] += h * (G.torque[i] / G.inertia[i]);
     });
@@ -121,7 +122,7 @@ void DemStepper::kick(double h) {
 
 void DemStepper::drift(double h) {
     Grains& G = grains_;
-    forEachParticle(G.size(), [&](std::size_t i) { G.x[i] += h * G.v[i]; });
+    forEachGrain(G.size(), [&](std::size_t i) { G.x[i] += h * G.v[i]; });
 }
 
 void DemStepper::rebuildNeighboursIfNeeded() {
@@ -151,7 +152,7 @@ void DemStepper::computeForces(double h) {
     wNow_.resize(G.size());
     const Vec3 g = params_.gravity;
     const double half = forcesValid_ ? 0.5 * h : 0.0;  // no old rate before the first pass
-    forEachParticle(G.size(), [&](std::size_t i) {
+    forEachGrain(G.size(), [&](std::size_t i) {
         vNow_[i] = G.v[i] + half * ((G.f[i] + G.fExt[i]) / G.m[i] + g);
         wNow_[i] = G.w[i] + half * (G.torque[i] / G.inertia[i]);
     });
@@ -169,7 +170,7 @@ bool DemStepper::contactPass(double h) {
     const DemParams& P = params_;
     const double zn = P.ndamp, zt = P.tdamp, zw = P.wall.damping;
     bool complete = true, tooManyWallHits = false;
-    forEachParticle(G.size(), [&](std::size_t i) {
+    forEachGrain(G.size(), [&](std::size_t i) {
         history_.beginRow(i);
         Vec3 f = Vec3::Zero(), tq = Vec3::Zero();
         int grainContacts = 0, wallHits = 0;
