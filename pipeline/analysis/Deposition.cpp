@@ -1,0 +1,76 @@
+#include "pipeline/analysis/Deposition.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace sabo::analysis {
+
+Deposit depositFromParticles(const Heightfield& dem, const DepositParticles& particles) {
+    if (particles.position.size() != particles.volume.size())
+        throw std::invalid_argument("depositFromParticles: positions and volumes differ in length");
+    const GridSpec& g = dem.grid();
+    Deposit out;
+    out.depth = Heightfield(g, dem.crs());
+    std::vector<double> vol(static_cast<std::size_t>(g.nx) * g.ny, 0.0);
+    auto at = [&](int i, int j) -> double& { return vol[static_cast<std::size_t>(j) * g.nx + i]; };
+
+    for (std::size_t k = 0; k < particles.position.size(); ++k) {
+        const Vec2 p = particles.position[k];
+        const double v = particles.volume[k];
+        // Continuous centre coordinates, clamped into the centre box (edge cells take it all).
+        const double u = std::clamp((p.x - g.xmin) / g.cell - 0.5, 0.0, g.nx - 1.0);
+        const double w = std::clamp((g.ymax - p.y) / g.cell - 0.5, 0.0, g.ny - 1.0);
+        const bool outside = p.x < g.xmin || p.x > g.xmax() || p.y < g.ymin() || p.y > g.ymax;
+        const int i0 = std::min(static_cast<int>(u), std::max(0, g.nx - 2)), j0 = std::min(static_cast<int>(w), std::max(0, g.ny - 2));
+        const int i1 = std::min(i0 + 1, g.nx - 1), j1 = std::min(j0 + 1, g.ny - 1);
+        const double fu = u - i0, fw = w - j0;
+        const int is[4] = {i0, i1, i0, i1}, js[4] = {j0, j0, j1, j1};
+        const double wt[4] = {(1 - fu) * (1 - fw), fu * (1 - fw), (1 - fu) * fw, fu * fw};
+        double sum = 0;
+        for (int c = 0; c < 4; ++c)
+            if (wt[c] > 0 && dem.valid(is[c], js[c])) sum += wt[c];
+        if (outside || sum <= 1e-12) {
+            out.offTerrainVolume += v;
+            continue;
+        }
+        for (int c = 0; c < 4; ++c)
+            if (wt[c] > 0 && dem.valid(is[c], js[c])) at(is[c], js[c]) += v * wt[c] / sum;
+    }
+
+    const double area = g.cell * g.cell;
+    for (int j = 0; j < g.ny; ++j)
+        for (int i = 0; i < g.nx; ++i) {
+            if (!dem.valid(i, j)) continue;  // stays NaN
+            const double d = at(i, j) / area;
+            out.depth.at(i, j) = static_cast<float>(d);
+            out.volume += at(i, j);
+            if (d > out.maxDepth) {
+                out.maxDepth = d;
+                out.maxAt = {g.centreX(i), g.centreY(j)};
+            }
+        }
+    return out;
+}
+
+double volumeInZone(const Deposit& deposit, const Zone& zone) {
+    if (zone.kind != GeometryKind::Polygon)
+        throw std::invalid_argument("volumeInZone: zone '" + zone.name + "' is not a polygon");
+    const Heightfield& d = deposit.depth;
+    const GridSpec& g = d.grid();
+    BoundingBox box;
+    for (const Ring& r : zone.rings)
+        for (Vec2 p : r) box.add(p);
+    const int i0 = std::max(0, static_cast<int>(std::floor((box.xmin - g.xmin) / g.cell)));
+    const int i1 = std::min(g.nx - 1, static_cast<int>(std::floor((box.xmax - g.xmin) / g.cell)));
+    const int j0 = std::max(0, static_cast<int>(std::floor((g.ymax - box.ymax) / g.cell)));
+    const int j1 = std::min(g.ny - 1, static_cast<int>(std::floor((g.ymax - box.ymin) / g.cell)));
+    double v = 0;
+    for (int j = j0; j <= j1; ++j)
+        for (int i = i0; i <= i1; ++i)
+            if (d.valid(i, j) && insidePolygon(zone.rings, {g.centreX(i), g.centreY(j)}))
+                v += d.at(i, j) * g.cell * g.cell;
+    return v;
+}
+
+}  // namespace sabo::analysis

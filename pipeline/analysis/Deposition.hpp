@@ -1,0 +1,37 @@
+#pragma once
+// The deposit left by a flow, as a raster on the DEM's grid, from the particles' own
+// volumes (not from the highest particle, which would overstate a loose heap): each
+// particle's volume is shared among the four cell centres around it with bilinear
+// (cloud-in-cell) weights, and depth = volume / cell area. The sum of depth x cell area
+// is the deposited volume exactly, and a layer of uniform particles gives its
+// thickness.
+#include "terrain/Geometry.hpp"
+#include "terrain/Heightfield.hpp"
+#include "terrain/Zones.hpp"
+
+#include <vector>
+
+namespace sabo::analysis {
+
+struct DepositParticles {
+    std::vector<Vec2> position;  // plan position, terrain CRS (m)
+    std::vector<double> volume;  // m3: SPH mass / density; DEM grain volume / (1 - porosity) for the bulk
+};
+
+struct Deposit {
+    Heightfield depth;            // m, on the DEM's grid; 0 on valid cells without deposit, NaN off the terrain
+    double volume = 0;            // m3 on the raster (sum of depth x cell area)
+    double offTerrainVolume = 0;  // m3 of particles whose four surrounding centres are all nodata
+    double maxDepth = 0;          // m
+    Vec2 maxAt{0, 0};             // centre of the deepest cell
+};
+
+// Weights of nodata centres are dropped and the rest renormalised, so particles along
+// the edge of the valid area keep their volume (as Heightfield::ground does).
+Deposit depositFromParticles(const Heightfield& dem, const DepositParticles& particles);
+
+// Volume of the deposit inside a polygon zone (cells whose centre lies inside, even-odd
+// rule over its rings), m3. Throws std::invalid_argument for a zone that is not a polygon.
+double volumeInZone(const Deposit& deposit, const Zone& zone);
+
+}  // namespace sabo::analysis
