@@ -6,6 +6,7 @@
 #include "SyntheticCase.hpp"
 #include "mesh/SurfaceMesh.hpp"
 #include "terrain/Raster.hpp"
+#include "terrain/gdal/Gdal.hpp"
 
 #include <gdal_priv.h>
 
@@ -254,6 +255,7 @@ TEST_CASE("build-terrain runs the Yohutagawa case into files a GIS and gmsh open
     INFO(run.output);
     REQUIRE(run.exitCode == 0);
 
+    gdal::ensureRegistered();
     for (const char* f : {"dem.tif", "slope.tif", "hillshade.tif"}) {
         GDALDatasetUniquePtr ds(GDALDataset::Open((out / "terrain" / f).c_str(), GDAL_OF_RASTER | GDAL_OF_READONLY));
         REQUIRE(ds);
