@@ -8,7 +8,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cctype>
 #include <functional>
+#include <set>
 #include <sstream>
 
 namespace sabo {
@@ -28,6 +30,25 @@ std::string typeName(ParamType t) {
     return "?";
 }
 
+// "fluid[2].material" -> "fluid[].material": the schema key of an array element's value.
+std::string specKey(const std::string& key) {
+    std::string out;
+    for (std::size_t i = 0; i < key.size(); ++i) {
+        out += key[i];
+        if (key[i] != '[') continue;
+        std::size_t j = i + 1;
+        while (j < key.size() && std::isdigit(static_cast<unsigned char>(key[j]))) ++j;
+        if (j < key.size() && key[j] == ']' && j > i + 1) i = j - 1;
+    }
+    return out;
+}
+
+// "fluid[].material" -> "fluid" (empty for keys outside arrays of tables).
+std::string arrayOf(const std::string& specKey) {
+    const auto b = specKey.find("[]");
+    return b == std::string::npos ? std::string() : specKey.substr(0, b);
+}
+
 std::size_t editDistance(const std::string& a, const std::string& b) {
     std::vector<std::size_t> prev(b.size() + 1), cur(b.size() + 1);
     for (std::size_t j = 0; j <= b.size(); ++j) prev[j] = j;
@@ -44,7 +65,7 @@ std::string suggestion(const std::string& key, const std::map<std::string, Param
     std::string best;
     std::size_t bestD = 4;
     for (const auto& [k, spec] : schema) {
-        const std::size_t d = editDistance(key, k);
+        const std::size_t d = editDistance(specKey(key), k);
         if (d < bestD) { bestD = d; best = k; }
     }
     return best.empty() ? "" : fmt::format(" (did you mean '{}'?)", best);
@@ -74,6 +95,19 @@ void applyOverride(toml::table& root, const std::string& text, const std::string
     std::size_t start = 0;
     for (std::size_t dot; (dot = key.find('.', start)) != std::string::npos; start = dot + 1) {
         const std::string part = key.substr(start, dot - start);
+        const auto bracket = part.find('[');
+        if (bracket != std::string::npos && part.back() == ']') {  // "fluid[1]": an element of [[fluid]]
+            const std::string name = part.substr(0, bracket);
+            const std::string index = part.substr(bracket + 1, part.size() - bracket - 2);
+            toml::array* arr = t->contains(name) ? (*t)[name].as_array() : nullptr;
+            const bool digits = !index.empty() && std::all_of(index.begin(), index.end(), [](char c) { return std::isdigit(static_cast<unsigned char>(c)); });
+            const std::size_t i = digits ? std::stoul(index) : 0;
+            if (!digits || !arr || i >= arr->size() || !(*arr)[i].is_table())
+                throw InputError(fmt::format("{}: --set {}: the file has no [[{}]] element '{}' ({} elements)", file,
+                                             key, name, index, arr ? arr->size() : 0));
+            t = (*arr)[i].as_table();
+            continue;
+        }
         if (!t->contains(part)) t->insert(part, toml::table{});
         t = (*t)[part].as_table();
         if (!t) throw InputError(fmt::format("{}: --set {}: '{}' is not a table", file, key, part));
@@ -129,6 +163,10 @@ CaseFile CaseFile::load(const std::filesystem::path& file, const std::vector<Par
                                      e.source().begin.column, e.description()));
     }
     for (const auto& o : overrides) applyOverride(root, o, name);
+    std::set<std::string> arrays;  // names of the declared arrays of tables
+    for (const auto& s : schema)
+        if (!arrayOf(s.key).empty()) arrays.insert(arrayOf(s.key));
+    for (const auto& [k, node] : root) cf.tables_.insert(std::string(k.str()));
 
     // Every leaf must be a declared parameter of the right type and range.
     std::vector<std::pair<std::string, const toml::node*>> leaves;
@@ -136,13 +174,21 @@ CaseFile CaseFile::load(const std::filesystem::path& file, const std::vector<Par
                                                                            const std::string& prefix) {
         for (const auto& [k, node] : t) {
             const std::string key = prefix.empty() ? std::string(k.str()) : prefix + "." + std::string(k.str());
-            if (node.is_table() && !cf.schema_.count(key)) {
+            if (node.is_table() && !cf.schema_.count(specKey(key))) {
                 // An unknown table is an error even when empty (a misspelt section).
                 const bool known = std::any_of(cf.schema_.begin(), cf.schema_.end(), [&](const auto& s) {
-                    return s.first.rfind(key + ".", 0) == 0;
+                    return s.first.rfind(specKey(key) + ".", 0) == 0;
                 });
                 if (!known) leaves.emplace_back(key, &node);
                 else walk(*node.as_table(), key);
+            } else if (node.is_array() && arrays.count(specKey(key))) {
+                const toml::array& arr = *node.as_array();
+                cf.arrayCounts_[key] = arr.size();
+                for (std::size_t i = 0; i < arr.size(); ++i) {
+                    if (!arr[i].is_table())
+                        throw InputError(fmt::format("{}: {}: expected an array of tables ([[{}]] blocks)", name, key, key));
+                    walk(*arr[i].as_table(), fmt::format("{}[{}]", key, i));
+                }
             } else {
                 leaves.emplace_back(key, &node);
             }
@@ -151,7 +197,7 @@ CaseFile CaseFile::load(const std::filesystem::path& file, const std::vector<Par
     walk(root, "");
 
     for (const auto& [key, node] : leaves) {
-        auto it = cf.schema_.find(key);
+        auto it = cf.schema_.find(specKey(key));
         if (it == cf.schema_.end())
             throw InputError(fmt::format("{}: unknown key '{}'{}", name, key, suggestion(key, cf.schema_)));
         const ParamSpec& spec = it->second;
@@ -217,9 +263,11 @@ CaseFile CaseFile::load(const std::filesystem::path& file, const std::vector<Par
         cf.setInFile_[key] = true;
     }
 
-    for (const auto& [key, spec] : cf.schema_) {
-        if (cf.values_.count(key)) continue;
-        if (spec.required)
+    // Defaults, and required keys: for arrays once per element, otherwise when the
+    // key's top-level table is present.
+    auto fill = [&](const std::string& key, const ParamSpec& spec, bool present) {
+        if (cf.values_.count(key)) return;
+        if (spec.required && present)
             throw InputError(fmt::format("{}: required key '{}' is missing ({}: {})", name, key,
                                          typeName(spec.type), spec.doc));
         std::visit(
@@ -228,14 +276,35 @@ CaseFile CaseFile::load(const std::filesystem::path& file, const std::vector<Par
                 if constexpr (!std::is_same_v<T, std::monostate>) cf.values_[key] = v;
             },
             spec.defaultValue);
+    };
+    for (const auto& [key, spec] : cf.schema_) {
+        const std::string array = arrayOf(key);
+        if (array.empty()) {
+            fill(key, spec, cf.hasTable(key.substr(0, key.find('.'))));
+            continue;
+        }
+        const std::size_t n = cf.count(array);
+        for (std::size_t i = 0; i < n; ++i)
+            fill(fmt::format("{}[{}]{}", array, i, key.substr(array.size() + 2)), spec, true);
     }
     return cf;
 }
 
 bool CaseFile::has(const std::string& key) const { return setInFile_.count(key) > 0; }
 
+std::size_t CaseFile::count(const std::string& array) const {
+    auto it = arrayCounts_.find(array);
+    return it == arrayCounts_.end() ? 0 : it->second;
+}
+
+bool CaseFile::hasTable(const std::string& name) const { return tables_.count(name) > 0; }
+
+void CaseFile::requireTable(const std::string& name, const std::string& why) const {
+    if (!hasTable(name)) throw InputError(fmt::format("{}: no [{}] table: {}", file_.string(), name, why));
+}
+
 const CaseFile::Value& CaseFile::value(const std::string& key, ParamType expected) const {
-    auto s = schema_.find(key);
+    auto s = schema_.find(specKey(key));
     if (s == schema_.end() || s->second.type != expected)
         throw std::logic_error("case parameter '" + key + "' is not declared as " + typeName(expected));
     auto v = values_.find(key);
@@ -254,7 +323,7 @@ std::vector<double> CaseFile::numbers(const std::string& key) const {
     return std::get<std::vector<double>>(value(key, ParamType::NumberList));
 }
 std::string CaseFile::string(const std::string& key) const {
-    auto s = schema_.find(key);
+    auto s = schema_.find(specKey(key));
     if (s == schema_.end()) throw std::logic_error("case parameter '" + key + "' is not declared");
     auto v = values_.find(key);
     return v == values_.end() ? std::string() : std::get<std::string>(v->second);

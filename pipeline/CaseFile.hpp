@@ -3,10 +3,18 @@
 // starts. Every parameter has a key, type, unit, default and valid range
 // (ARCHITECTURE.md principle 5); unknown keys and bad values are errors that
 // name the file, the key and the value. Relative paths are relative to the file.
+//
+// Arrays of tables ([[fluid]], [[rigid]], ...) are declared with "[]" keys, e.g.
+// "fluid[].material"; their values are read with the element index, "fluid[0].material",
+// and count("fluid") says how many elements the file has. A required key is required
+// when its top-level table (or, for arrays, its element) is present: a case file that
+// only builds terrain need not describe a simulation, and the stage that needs a table
+// checks for it with requireTable().
 #include <filesystem>
 #include <limits>
 #include <map>
 #include <optional>
+#include <set>
 #include <string>
 #include <variant>
 #include <vector>
@@ -53,6 +61,13 @@ public:
     std::filesystem::path path(const std::string& key) const;  // resolved against the file's folder
     std::optional<double> optionalNumber(const std::string& key) const;
 
+    // Number of elements of an array of tables ("fluid" for [[fluid]]); 0 when absent.
+    std::size_t count(const std::string& array) const;
+    // Whether the file has the top-level table `name` (or an override set a key in it).
+    bool hasTable(const std::string& name) const;
+    // Throws InputError "<file>: no [<name>] table: <why>" when hasTable(name) is false.
+    void requireTable(const std::string& name, const std::string& why) const;
+
     // "case.toml: terrain.cell_size" for messages raised after loading.
     std::string where(const std::string& key) const;
 
@@ -64,6 +79,8 @@ private:
     std::map<std::string, ParamSpec> schema_;
     std::map<std::string, Value> values_;  // validated, defaults filled in
     std::map<std::string, bool> setInFile_;
+    std::map<std::string, std::size_t> arrayCounts_;
+    std::set<std::string> tables_;  // top-level tables (and keys) present
 };
 
 // Markdown table of a schema (the README's case-file reference).

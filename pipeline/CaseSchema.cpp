@@ -1,6 +1,7 @@
 #include "pipeline/CaseSchema.hpp"
 
 #include "pipeline/BuildTerrain.hpp"
+#include "pipeline/Simulate.hpp"
 
 namespace sabo {
 
@@ -12,6 +13,7 @@ std::vector<ParamSpec> caseParameters() {
          .doc = "Free text describing the case."},
     };
     for (auto& p : buildTerrainParameters()) all.push_back(p);
+    for (auto& p : simulateParameters()) all.push_back(p);
     return all;
 }
 

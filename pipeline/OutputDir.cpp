@@ -6,7 +6,7 @@
 
 namespace sabo {
 
-StagedOutput::StagedOutput(std::filesystem::path outDir, std::vector<std::string> names)
+StagedOutput::StagedOutput(std::filesystem::path outDir, std::vector<std::string> names, Start start)
     : outDir_(std::move(outDir)), names_(std::move(names)) {
     std::error_code ec;
     createdOutDir_ = !std::filesystem::exists(outDir_);
@@ -14,13 +14,13 @@ StagedOutput::StagedOutput(std::filesystem::path outDir, std::vector<std::string
     if (ec || !std::filesystem::is_directory(outDir_))
         throw InputError(fmt::format("{}: cannot create the output folder: {}", outDir_.string(), ec.message()));
     for (const auto& n : names_) {
-        std::filesystem::remove_all(partial(n));
+        if (start == Start::Fresh) std::filesystem::remove_all(partial(n));
         std::filesystem::create_directories(partial(n));
     }
 }
 
 StagedOutput::~StagedOutput() {
-    if (committed_) return;
+    if (committed_ || kept_) return;
     std::error_code ec;
     for (const auto& n : names_) std::filesystem::remove_all(partial(n), ec);
     if (createdOutDir_ && std::filesystem::is_empty(outDir_, ec)) std::filesystem::remove(outDir_, ec);

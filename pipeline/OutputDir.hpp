@@ -10,19 +10,25 @@ namespace sabo {
 
 class StagedOutput {
 public:
-    StagedOutput(std::filesystem::path outDir, std::vector<std::string> names);
-    ~StagedOutput();  // removes the .partial folders (and an empty new DIR) unless commit() ran
+    // Fresh: empties DIR/<name>.partial first. Continue: keeps what an interrupted run
+    // left there (simulate --resume).
+    enum class Start { Fresh, Continue };
+    StagedOutput(std::filesystem::path outDir, std::vector<std::string> names, Start start = Start::Fresh);
+    ~StagedOutput();  // removes the .partial folders (and an empty new DIR) unless commit() or keep() ran
     StagedOutput(const StagedOutput&) = delete;
     StagedOutput& operator=(const StagedOutput&) = delete;
 
     std::filesystem::path partial(const std::string& name) const;
     // Replaces DIR/<name> by DIR/<name>.partial for every name.
     void commit();
+    // Leaves the .partial folders in place (an interrupted run, to be resumed).
+    void keep() { kept_ = true; }
 
 private:
     std::filesystem::path outDir_;
     std::vector<std::string> names_;
     bool committed_ = false;
+    bool kept_ = false;
     bool createdOutDir_ = false;  // removed again on failure when left empty
 };
 

@@ -1,10 +1,13 @@
 // pipeline: the sabo command line, one subcommand per stage.
 //   pipeline build-terrain --case data/yohutagawa/case.toml --out runs/yohutagawa
+//   pipeline simulate --case data/cases/dambreak2d/case.toml --out runs/dambreak2d [--resume]
 //   pipeline schema                      (the case-file reference, Markdown)
 // Exit codes: 0 success, 2 bad input (the message names file, key and value),
+// 130 simulate interrupted (Ctrl-C; a checkpoint was written, --resume continues),
 // 1 any other failure.
 #include "pipeline/BuildTerrain.hpp"
 #include "pipeline/CaseSchema.hpp"
+#include "pipeline/Simulate.hpp"
 #include "terrain/Error.hpp"
 
 #include <CLI/CLI.hpp>
@@ -12,6 +15,8 @@
 #include <spdlog/spdlog.h>
 
 #include <filesystem>
+#include <optional>
+#include <fmt/format.h>
 #include <iostream>
 
 namespace {
@@ -52,6 +57,13 @@ int main(int argc, char** argv) {
     CommonOptions terrain;
     auto* buildTerrain = app.add_subcommand("build-terrain", "Points + zones → DEM, rasters and meshes");
     addCaseOptions(*buildTerrain, terrain);
+    CommonOptions sim;
+    bool resume = false;
+    std::optional<double> stopAt;
+    auto* simulate = app.add_subcommand("simulate", "Case (fluid blocks, materials, walls) → SPH run: snapshots, probes");
+    addCaseOptions(*simulate, sim);
+    simulate->add_flag("--resume", resume, "Continue the interrupted run in DIR/simulate.partial from its checkpoint");
+    simulate->add_option("--stop-at", stopAt, "Stop (as on Ctrl-C, with a checkpoint) at this simulated time, s");
     auto* schema = app.add_subcommand("schema", "Print the case-file reference (Markdown)");
 
     CLI11_PARSE(app, argc, argv);
@@ -66,7 +78,16 @@ int main(int argc, char** argv) {
         if (*buildTerrain) {
             if (terrain.threads > 0) omp_set_num_threads(terrain.threads);
             const auto cf = loadCase(terrain);
+            cf.requireTable("terrain", "`pipeline build-terrain` needs [terrain] with points and zones");
             sabo::buildTerrain(cf, {outputDir(terrain, cf)});
+        }
+        if (*simulate) {
+            const auto cf = loadCase(sim);
+            const auto out = outputDir(sim, cf);
+            std::string again = fmt::format("{} simulate --case {} --out {}", argv[0], sim.casePath, out.string());
+            for (const auto& s : sim.overrides) again += fmt::format(" --set '{}'", s);
+            if (sim.threads > 0) again += fmt::format(" --threads {}", sim.threads);
+            return sabo::simulate(cf, {out, resume, sim.threads, stopAt, again + " --resume"});
         }
     } catch (const sabo::InputError& e) {
         spdlog::error("{}", e.what());

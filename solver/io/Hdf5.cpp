@@ -55,6 +55,14 @@ hid_t memType() {
     else return H5T_NATIVE_INT64;
 }
 
+// Creation properties without modification times, so the same data gives the same
+// bytes (a rerun or a resumed run can be compared with cmp).
+Handle untimed(hid_t cls, const std::string& where) {
+    Handle p(check(H5Pcreate(cls), where, "cannot create a property list"), Handle::Kind::PropertyList);
+    checkStatus(H5Pset_obj_track_times(p.id(), false), where, "cannot switch off time tracking");
+    return p;
+}
+
 Handle dataspace(Shape s, const std::string& where) {
     const hsize_t dims[2] = {s.rows, s.cols};
     return {check(H5Screate_simple(s.cols ? 2 : 1, dims, nullptr), where, "cannot create a dataspace"),
@@ -93,7 +101,8 @@ std::string Group::where(const std::string& name) const {
 }
 
 Group Group::createGroup(const std::string& name) const {
-    Handle g(check(H5Gcreate2(h_.id(), name.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), where(name),
+    const Handle gcpl = untimed(H5P_GROUP_CREATE, where(name));
+    Handle g(check(H5Gcreate2(h_.id(), name.c_str(), H5P_DEFAULT, gcpl.id(), H5P_DEFAULT), where(name),
                    "cannot create group"),
              Handle::Kind::Group);
     return {std::move(g), file_, where(name).substr(file_.size() + 1)};
@@ -130,7 +139,8 @@ void Group::write(const std::string& name, const T* data, Shape shape) const {
     static_assert(IsElement<T>::value, "unsupported HDF5 element type");
     const std::string w = where(name);
     Handle space = dataspace(shape, w);
-    Handle set(check(H5Dcreate2(h_.id(), name.c_str(), memType<T>(), space.id(), H5P_DEFAULT, H5P_DEFAULT,
+    const Handle dcpl = untimed(H5P_DATASET_CREATE, w);
+    Handle set(check(H5Dcreate2(h_.id(), name.c_str(), memType<T>(), space.id(), H5P_DEFAULT, dcpl.id(),
                                 H5P_DEFAULT),
                      w, "cannot create dataset"),
                Handle::Kind::Dataset);
@@ -256,7 +266,8 @@ File::File(Handle h, std::string name)
 File File::create(const std::filesystem::path& path) {
     silenceLibrary();
     const std::string name = path.string();
-    Handle h(check(H5Fcreate(name.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), name, "cannot create the file"),
+    const Handle fcpl = untimed(H5P_FILE_CREATE, name);  // the root group's header too
+    Handle h(check(H5Fcreate(name.c_str(), H5F_ACC_TRUNC, fcpl.id(), H5P_DEFAULT), name, "cannot create the file"),
              Handle::Kind::File);
     return File(std::move(h), name);
 }

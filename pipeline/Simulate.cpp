@@ -1,0 +1,256 @@
+// `pipeline simulate`: the run loop. Steps (README, "pipeline simulate"):
+//   1. read and check the case (SimulateSetup), before any output exists;
+//   2. build the solver: walls, then fluid blocks (or the checkpoint with --resume);
+//   3. step to end_time, writing snapshots, probe rows and checkpoints on their
+//      simulated-time schedules, with a progress line;
+//   4. write the last snapshot and summary.json and rename simulate.partial -> simulate.
+// Schedules are indices (output k at k * interval), so a resumed run writes exactly the
+// rows and snapshots an uninterrupted one would.
+#include "pipeline/Simulate.hpp"
+
+#include <csignal>
+#include <cstdio>
+#include <fstream>
+#include <memory>
+#include <unistd.h>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+#include <omp.h>
+#include <spdlog/spdlog.h>
+
+#include "pipeline/OutputDir.hpp"
+#include "pipeline/SimulateProgress.hpp"
+#include "pipeline/SimulateSetup.hpp"
+#include "solver/io/Checkpoint.hpp"
+#include "solver/io/Probes.hpp"
+#include "solver/io/Snapshot.hpp"
+#include "terrain/Error.hpp"
+
+namespace sabo {
+
+namespace fs = std::filesystem;
+namespace io = solver::io;
+using solver::Vec3;
+
+namespace {
+
+// The one global: a signal handler may only set a flag. A second signal while the
+// checkpoint is written ends the process at once (the previous checkpoint stays intact:
+// checkpoints are written under a temporary name).
+volatile std::sig_atomic_t gStopSignal = 0;
+extern "C" void onStopSignal(int sig) {
+    if (gStopSignal) std::_Exit(128 + sig);
+    gStopSignal = sig;
+}
+
+class StopSignals {
+public:
+    StopSignals() {
+        gStopSignal = 0;
+        oldInt_ = std::signal(SIGINT, onStopSignal);
+        oldTerm_ = std::signal(SIGTERM, onStopSignal);
+    }
+    ~StopSignals() {
+        std::signal(SIGINT, oldInt_);
+        std::signal(SIGTERM, oldTerm_);
+    }
+    StopSignals(const StopSignals&) = delete;
+    StopSignals& operator=(const StopSignals&) = delete;
+
+private:
+    void (*oldInt_)(int);
+    void (*oldTerm_)(int);
+};
+
+// Event k of a schedule is due at k * interval.
+struct Schedule {
+    double interval;
+    double next = 0;  // index of the next event (a double: stored in checkpoints as is)
+    bool due(double t) const { return t >= next * interval; }
+    void advance(double t) {
+        while (next * interval <= t) next += 1;
+    }
+};
+
+double kineticEnergy(const solver::Particles& p) {
+    double e = 0;  // serial: a fixed summation order
+    for (std::size_t i = 0; i < p.size(); ++i) e += 0.5 * p.m[i] * p.v[i].squaredNorm();
+    return e;
+}
+Vec3 momentum(const solver::Particles& p) {
+    Vec3 s = Vec3::Zero();
+    for (std::size_t i = 0; i < p.size(); ++i) s += p.m[i] * p.v[i];
+    return s;
+}
+double totalMass(const solver::Particles& p) {
+    double s = 0;
+    for (double m : p.m) s += m;
+    return s;
+}
+
+}  // namespace
+
+int simulate(const CaseFile& cf, const SimulateOptions& o) {
+    // 1. The case, checked before anything is written.
+    const SimulationCase sc = readSimulationCase(cf);
+    const int threads = o.threads > 0 ? o.threads : sc.threads;
+    if (threads > 0) omp_set_num_threads(threads);
+    const fs::path checkpointName = "checkpoint.h5";
+    const fs::path resumeFrom = o.outDir / "simulate.partial" / checkpointName;
+    if (o.resume && !fs::exists(resumeFrom))
+        throw InputError(fmt::format("--resume: nothing to resume: {} does not exist (run without --resume to start)",
+                                     resumeFrom.string()));
+
+    // 2. Solver with walls and particles (fresh: overlap checked here, still before output).
+    solver::Solver solver = buildSolver(sc, !o.resume);
+    std::vector<std::string> materialNames;
+    for (const auto& m : sc.materials) materialNames.push_back(m.name);
+    const std::size_t parts = solver.partNames().size();
+
+    StagedOutput staged(o.outDir, {"simulate"}, o.resume ? StagedOutput::Start::Continue : StagedOutput::Start::Fresh);
+    const fs::path dir = staged.partial("simulate");
+    io::SnapshotSeries series(dir, sc.config.dim, materialNames);
+    Schedule outputs{sc.outputInterval}, probeRows{sc.probeInterval}, checkpoints{sc.checkpointInterval};
+    std::vector<Vec3> impulse(parts, Vec3::Zero());  // on each part since the last probe row, N s
+    double probeSince = 0.0;
+    std::unique_ptr<io::ProbeFile> probes;
+
+    auto writeCheckpoint = [&] {
+        std::vector<double> J;
+        for (const Vec3& j : impulse) J.insert(J.end(), {j.x(), j.y(), j.z()});
+        io::Checkpoint c{solver.state(), solver.partNames(), materialNames, sc.fingerprint(),
+                         {{"schedule", {outputs.next, probeRows.next, checkpoints.next, double(series.snapshots().size())}},
+                          {"probe_impulse", J},
+                          {"probe_since", {probeSince}}}};
+        io::writeCheckpoint(dir / checkpointName, solver.particles(), c);
+    };
+    auto writeProbe = [&](const solver::StepInfo& s, bool instantaneous) {
+        io::ProbeRow row{s.time, s.dt, s.step, std::string(solver::toString(s.criterion)),
+                         kineticEnergy(solver.particles()), momentum(solver.particles()), {}};
+        const double span = s.time - probeSince;
+        for (std::size_t k = 0; k < parts; ++k)
+            row.partForces.push_back(instantaneous || !(span > 0) ? solver.partForces()[k] : Vec3(impulse[k] / span));
+        if (!std::isfinite(row.kineticEnergy))
+            throw std::runtime_error(fmt::format("the run diverged at t = {} s (step {}): the kinetic energy is not "
+                                                 "finite; try a smaller simulate.cfl or a larger material c0",
+                                                 s.time, s.step));
+        probes->write(row);
+        std::fill(impulse.begin(), impulse.end(), Vec3::Zero());
+        probeSince = s.time;
+    };
+
+    if (o.resume) {
+        const io::Checkpoint c = io::readCheckpoint(resumeFrom, solver.particles());
+        if (c.fingerprint != sc.fingerprint() || c.partNames != solver.partNames() || c.materialNames != materialNames)
+            throw InputError(fmt::format("{}: --resume: the checkpoint {} was written for different physics, walls or "
+                                         "materials; only end_time, intervals and threads may change between runs",
+                                         cf.file().string(), resumeFrom.string()));
+        const auto& sched = c.run.at("schedule");
+        outputs.next = sched.at(0), probeRows.next = sched.at(1), checkpoints.next = sched.at(2);
+        const auto& J = c.run.at("probe_impulse");
+        for (std::size_t k = 0; k < parts; ++k) impulse[k] = {J.at(3 * k), J.at(3 * k + 1), J.at(3 * k + 2)};
+        probeSince = c.run.at("probe_since").at(0);
+        solver.resume(c.state);
+        series.resumeAfter(static_cast<std::size_t>(sched.at(3)));
+        probes = std::make_unique<io::ProbeFile>(dir / "probes.csv", solver.partNames(), c.state.step);
+        spdlog::info("simulate: resuming {} at t = {} s, step {} ({} snapshots so far)", resumeFrom.string(),
+                     solver.time(), solver.stepCount(), series.snapshots().size());
+    } else {
+        solver.initialize();
+        probes = std::make_unique<io::ProbeFile>(dir / "probes.csv", solver.partNames());
+        const solver::StepInfo start{0, 0.0, 0.0, solver::StepCriterion::Cfl};
+        writeProbe(start, true);
+        probeRows.advance(0.0);
+        series.write(solver.particles(), 0.0, 0);
+        outputs.advance(0.0);
+        checkpoints.advance(0.0);
+    }
+    const double mass0 = totalMass(solver.particles());
+    spdlog::info("simulate: {} particles ({}D, L0 = {} m, h = {} m), {} materials (c0 = {:.4g} m/s for velocity "
+                 "scale {:.4g} m/s), {} wall parts, {} threads; to t = {} s, snapshots every {} s",
+                 solver.particles().size(), sc.config.dim, sc.config.particle_spacing, solver.kernel().h(),
+                 sc.materials.size(), sc.materials[0].c0, sc.velocityScale, parts, omp_get_max_threads(), sc.endTime,
+                 sc.outputInterval);
+
+    // 3. The run.
+    const StopSignals signals;
+    SimulateProgress progress(solver.time(), sc.endTime, solver.stepCount(), isatty(fileno(stderr)) != 0);
+    bool stopped = false;
+    solver::StepInfo last{solver.stepCount(), solver.time(), 0.0, solver::StepCriterion::Cfl};
+    try {
+        while (solver.time() < sc.endTime) {
+            last = solver.step();
+            for (std::size_t k = 0; k < parts; ++k) impulse[k] += last.dt * solver.partForces()[k];
+            if (probeRows.due(last.time)) {
+                writeProbe(last, false);
+                probeRows.advance(last.time);
+            }
+            if (outputs.due(last.time)) {
+                series.write(solver.particles(), last.time, last.step);
+                outputs.advance(last.time);
+            }
+            if (checkpoints.due(last.time)) {
+                writeCheckpoint();
+                checkpoints.advance(last.time);
+            }
+            progress.update(last.time, last.step);
+            if (gStopSignal || (o.stopAt && last.time >= *o.stopAt && last.time < sc.endTime)) {
+                stopped = true;
+                break;
+            }
+        }
+        if (stopped) {
+            writeCheckpoint();
+            progress.finish(solver.time(), solver.stepCount());
+            staged.keep();
+            spdlog::warn("simulate: {} at t = {} s (step {}); checkpoint written to {}. Continue with:\n  {}",
+                         gStopSignal ? "interrupted" : "stopped (--stop-at)", solver.time(), solver.stepCount(),
+                         (dir / checkpointName).string(), o.commandLine);
+            return kInterrupted;
+        }
+        // 4. Last snapshot and probe row at the end time, summary, rename.
+        if (series.snapshots().back().step != solver.stepCount())
+            series.write(solver.particles(), solver.time(), solver.stepCount());
+        if (probeSince != solver.time()) writeProbe(last, false);
+        writeCheckpoint();
+    } catch (...) {
+        progress.finish(solver.time(), solver.stepCount());
+        if (solver.stepCount() > 0 && fs::exists(dir / checkpointName)) {
+            staged.keep();
+            spdlog::error("simulate: failed at t = {} s; the partial output and its last checkpoint are kept in {}",
+                          solver.time(), dir.string());
+        }
+        throw;
+    }
+    progress.finish(solver.time(), solver.stepCount());
+
+    const double mass = totalMass(solver.particles());
+    nlohmann::json summary = {
+        {"case", {{"file", cf.file().string()}, {"name", cf.string("case.name")}}},
+        {"particles", solver.particles().size()},
+        {"dimension", sc.config.dim},
+        {"particle_spacing_m", sc.config.particle_spacing},
+        {"smoothing_length_m", solver.kernel().h()},
+        {"velocity_scale_m_s", sc.velocityScale},
+        {"end_time_s", solver.time()},
+        {"steps", solver.stepCount()},
+        {"snapshots", series.snapshots().size()},
+        {"threads", omp_get_max_threads()},
+        {"wall_seconds_this_process", progress.elapsedSeconds()},
+        {"steps_per_second", progress.stepsPerSecond(solver.stepCount())},
+        {"particle_steps_per_second", progress.stepsPerSecond(solver.stepCount()) * double(solver.particles().size())},
+        {"pair_interactions_last_step", solver.lastPairCount()},
+        {"mass_kg", mass},
+        {"mass_change_relative", mass0 > 0 ? (mass - mass0) / mass0 : 0.0},
+        {"parts", solver.partNames()},
+    };
+    std::ofstream(dir / "summary.json") << summary.dump(2) << '\n';
+    staged.commit();
+    spdlog::info("simulate: done, t = {} s in {} steps ({:.0f} steps/s); {} snapshots in {}", solver.time(),
+                 solver.stepCount(), progress.stepsPerSecond(solver.stepCount()), series.snapshots().size(),
+                 (o.outDir / "simulate").string());
+    return 0;
+}
+
+}  // namespace sabo
