@@ -1,0 +1,347 @@
+// `pipeline simulate` end to end on tiny versions of the data/cases files (coarse L0,
+// short end time, 1 thread): outputs exist and open, the XDMF lists the snapshots, mass
+// is conserved in every snapshot, no particle crosses a wall, a stopped or Ctrl-C'd run
+// resumed from its checkpoint equals an uninterrupted run byte for byte, and every bad
+// input exits with code 2 naming the key, leaving no DIR/simulate behind.
+#include "TestSupport.hpp"
+#include "mesh/SurfaceMesh.hpp"
+#include "solver/io/Snapshot.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <chrono>
+#include <fmt/format.h>
+#include <csignal>
+#include <fcntl.h>
+#include <fstream>
+#include <regex>
+#include <set>
+#include <sstream>
+#include <sys/wait.h>
+#include <thread>
+#include <unistd.h>
+
+using namespace sabo;
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string readText(const fs::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    return ss.str();
+}
+
+fs::path caseFile(const std::string& name) { return test::sourceDir() / "data/cases" / name / "case.toml"; }
+
+struct Run {
+    int exitCode = -1;
+    std::string log;
+};
+
+// Starts the pipeline with `args` (stdout and stderr to `log`); returns the child's pid.
+pid_t start(const std::vector<std::string>& args, const fs::path& log) {
+    const pid_t pid = fork();
+    if (pid == 0) {
+        const int fd = open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+        dup2(fd, 1);
+        dup2(fd, 2);
+        std::vector<std::string> all = {test::pipelineExe().string()};
+        all.insert(all.end(), args.begin(), args.end());
+        std::vector<char*> argv;
+        for (auto& a : all) argv.push_back(a.data());
+        argv.push_back(nullptr);
+        execv(argv[0], argv.data());
+        _exit(127);
+    }
+    return pid;
+}
+
+Run finish(pid_t pid, const fs::path& log) {
+    int status = 0;
+    waitpid(pid, &status, 0);
+    return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, readText(log)};
+}
+
+Run simulate(const fs::path& file, const fs::path& out, std::vector<std::string> extra) {
+    std::vector<std::string> args = {"simulate", "--case", file.string(), "--out", out.string(), "--threads", "1"};
+    args.insert(args.end(), extra.begin(), extra.end());
+    const fs::path log = out.string() + ".log";
+    return finish(start(args, log), log);
+}
+
+std::vector<fs::path> snapshotFiles(const fs::path& simulateDir) {
+    std::vector<fs::path> files;
+    for (const auto& e : fs::directory_iterator(simulateDir / "snapshots")) files.push_back(e.path());
+    std::sort(files.begin(), files.end());
+    return files;
+}
+
+// The run's outputs are complete and consistent: returns the snapshots read back.
+std::vector<solver::io::Snapshot> checkOutputs(const fs::path& out) {
+    const fs::path dir = out / "simulate";
+    REQUIRE(fs::is_directory(dir));
+    CHECK_FALSE(fs::exists(out / "simulate.partial"));
+    for (const char* f : {"particles.xdmf", "probes.csv", "checkpoint.h5", "summary.json"}) CHECK(fs::exists(dir / f));
+    const auto files = snapshotFiles(dir);
+    REQUIRE(files.size() >= 2);
+    // The XDMF lists every snapshot file, in order, with its time.
+    const std::string xml = readText(dir / "particles.xdmf");
+    std::vector<std::string> listed;
+    const std::regex ref(R"(>(snapshots/particles_\d+\.h5):/position<)");
+    for (auto it = std::sregex_iterator(xml.begin(), xml.end(), ref); it != std::sregex_iterator(); ++it)
+        listed.push_back((*it)[1]);
+    std::vector<std::string> present;
+    for (const auto& f : files) present.push_back("snapshots/" + f.filename().string());
+    CHECK(listed == present);
+    std::vector<solver::io::Snapshot> snaps;
+    for (const auto& f : files) snaps.push_back(solver::io::readSnapshot(f));
+    CHECK(xml.find(fmt::format("<Time Value=\"{:.17g}\"/>", snaps.back().time)) != std::string::npos);
+    // Mass is exactly conserved; the particles are the same set (ids) throughout.
+    auto mass = [](const solver::Particles& p) {
+        std::vector<double> m = p.m;  // sum in id order: the arrays are re-sorted by cell
+        std::vector<std::size_t> k(m.size());
+        for (std::size_t i = 0; i < k.size(); ++i) k[i] = i;
+        std::sort(k.begin(), k.end(), [&](auto a, auto b) { return p.id[a] < p.id[b]; });
+        double s = 0;
+        for (auto i : k) s += m[i];
+        return s;
+    };
+    const double m0 = mass(snaps.front().particles);
+    const std::set<std::int64_t> ids0(snaps.front().particles.id.begin(), snaps.front().particles.id.end());
+    bool massSame = true, idsSame = true;
+    for (const auto& s : snaps) {
+        massSame &= mass(s.particles) == m0;
+        idsSame &= std::set<std::int64_t>(s.particles.id.begin(), s.particles.id.end()) == ids0;
+    }
+    CHECK(m0 > 0);
+    CHECK(massSame);
+    CHECK(idsSame);
+    CHECK(snaps.front().time == 0.0);
+    return snaps;
+}
+
+bool sameBytes(const fs::path& a, const fs::path& b) { return fs::exists(a) && readText(a) == readText(b); }
+
+// Every output file of run b equals run a's, byte for byte (HDF5 without timestamps).
+void checkIdentical(const fs::path& a, const fs::path& b) {
+    const auto fa = snapshotFiles(a / "simulate"), fb = snapshotFiles(b / "simulate");
+    REQUIRE(fa.size() == fb.size());
+    int same = 0;
+    for (std::size_t k = 0; k < fa.size(); ++k) same += sameBytes(fa[k], fb[k]);
+    CHECK(same == int(fa.size()));
+    for (const char* f : {"probes.csv", "particles.xdmf", "checkpoint.h5"}) {
+        INFO(f);
+        CHECK(sameBytes(a / "simulate" / f, b / "simulate" / f));
+    }
+}
+
+}  // namespace
+
+TEST_CASE("simulate: 2D dam break; stopped and Ctrl-C'd runs resume to the uninterrupted result", "[simulate]") {
+    test::ScratchDir dir("sim-db2d");
+    const fs::path file = caseFile("dambreak2d");
+    const std::vector<std::string> tiny = {"--set", "simulate.end_time=0.03"};  // 800 particles, ~600 steps
+
+    const Run whole = simulate(file, dir / "whole", tiny);
+    INFO(whole.log);
+    REQUIRE(whole.exitCode == 0);
+    const auto snaps = checkOutputs(dir / "whole");
+    CHECK(snaps.size() == 4);  // t = 0, 0.01, 0.02 and the end
+    CHECK(snaps.back().time >= 0.03);
+    // The column has started to collapse: the front moved beyond a = 0.05715 m.
+    double front = 0;
+    for (const auto& x : snaps.back().particles.x) front = std::max(front, x.x());
+    CHECK(front > 0.05715);
+    // No particle crossed the tank walls (x in [0, 0.9144], z >= 0).
+    bool inside = true;
+    for (const auto& s : snaps)
+        for (const auto& x : s.particles.x) inside &= x.x() > 0 && x.x() < 0.9144 && x.z() > 0 && x.y() == 0;
+    CHECK(inside);
+    const std::string probes = readText(dir / "whole/simulate/probes.csv");
+    CHECK(probes.find("tank.floor_fz_N") != std::string::npos);
+
+    // Stopped at t = 0.012 (as on Ctrl-C), then resumed.
+    auto stoppedArgs = tiny;
+    stoppedArgs.insert(stoppedArgs.end(), {"--stop-at", "0.012"});
+    const Run stopped = simulate(file, dir / "stopped", stoppedArgs);
+    INFO(stopped.log);
+    CHECK(stopped.exitCode == 130);
+    CHECK(stopped.log.find("--resume") != std::string::npos);
+    CHECK(fs::exists(dir / "stopped/simulate.partial/checkpoint.h5"));
+    CHECK_FALSE(fs::exists(dir / "stopped/simulate"));
+    auto resumeArgs = tiny;
+    resumeArgs.push_back("--resume");
+    const Run resumed = simulate(file, dir / "stopped", resumeArgs);
+    INFO(resumed.log);
+    REQUIRE(resumed.exitCode == 0);
+    checkOutputs(dir / "stopped");
+    checkIdentical(dir / "whole", dir / "stopped");
+
+    // A real SIGINT once the first snapshot after t = 0 exists, then resumed.
+    const fs::path out = dir / "sigint", log = dir / "sigint.log";
+    std::vector<std::string> args = {"simulate", "--case", file.string(), "--out", out.string(), "--threads", "1"};
+    args.insert(args.end(), tiny.begin(), tiny.end());
+    const pid_t pid = start(args, log);
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+    while (!fs::exists(out / "simulate.partial/snapshots/particles_000001.h5") &&
+           std::chrono::steady_clock::now() < deadline)
+        std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    kill(pid, SIGINT);
+    const Run interrupted = finish(pid, log);
+    INFO(interrupted.log);
+    if (interrupted.exitCode == 0) {
+        WARN("the run finished before SIGINT arrived; the interrupt path was not exercised this time");
+    } else {
+        CHECK(interrupted.exitCode == 130);
+        CHECK(interrupted.log.find("interrupted") != std::string::npos);
+        CHECK_FALSE(fs::exists(out / "simulate"));
+        const Run again = simulate(file, out, resumeArgs);
+        INFO(again.log);
+        REQUIRE(again.exitCode == 0);
+        checkIdentical(dir / "whole", out);
+    }
+}
+
+TEST_CASE("simulate: hydrostatic column and 3D dam break with obstacle (tiny)", "[simulate]") {
+    test::ScratchDir dir("sim-cases");
+    {
+        // Started in hydrostatic balance the column stays nearly at rest; started at rho0
+        // it rings with the compression wave. Time-mean kinetic energy over 0.1 s:
+        auto meanKineticEnergy = [&](const std::string& hydrostatic) {
+            const fs::path out = dir / ("hydro-" + hydrostatic);
+            const Run r = simulate(caseFile("hydrostatic2d"), out,
+                                   {"--set", "simulate.particle_spacing=0.05", "--set", "simulate.end_time=0.1",
+                                    "--set", "fluid[0].hydrostatic=" + hydrostatic});
+            INFO(r.log);
+            REQUIRE(r.exitCode == 0);
+            const auto snaps = checkOutputs(out);
+            CHECK(snaps.front().particles.size() == 10 * 20);
+            std::istringstream csv(readText(out / "simulate/probes.csv"));
+            std::string line;
+            std::getline(csv, line);
+            double sum = 0;
+            int rows = 0;
+            while (std::getline(csv, line)) {
+                std::istringstream row(line);
+                std::string cell;
+                for (int c = 0; c < 5; ++c) std::getline(row, cell, ',');
+                sum += std::stod(cell);
+                ++rows;
+            }
+            CHECK(rows >= 10);
+            return sum / rows;
+        };
+        const double balanced = meanKineticEnergy("true"), fromRest = meanKineticEnergy("false");
+        const double scale = 1000.0 * 0.5 * 1.0 * 9.81 * 0.5;  // potential energy of the column, J/m
+        INFO("hydrostatic column: mean kinetic energy " << balanced << " J/m (hydrostatic start) vs " << fromRest
+                                                         << " J/m (rho0 start), potential energy " << scale << " J/m");
+        CHECK(balanced < 0.5 * fromRest);
+        CHECK(balanced < 1e-3 * scale);
+    }
+    {
+        const Run r = simulate(caseFile("dambreak_obstacle3d"), dir / "obstacle",
+                               {"--set", "simulate.particle_spacing=0.067", "--set", "simulate.end_time=0.04",
+                                "--set", "simulate.output_interval=0.02"});
+        INFO(r.log);
+        REQUIRE(r.exitCode == 0);
+        const auto snaps = checkOutputs(dir / "obstacle");
+        CHECK(snaps.front().particles.size() == 6 * 10 * 4);  // 0.4/0.067 -> 6, 0.67/0.067 = 10, 0.3/0.067 -> 4
+        CHECK(snaps.front().dim == 3);
+        const std::string probes = readText(dir / "obstacle/simulate/probes.csv");
+        CHECK(probes.find("block_fx_N") != std::string::npos);
+        CHECK(probes.find("tank.y+_fy_N") != std::string::npos);
+        bool clear = true;  // inside the tank, outside the block
+        for (const auto& s : snaps)
+            for (const auto& x : s.particles.x) {
+                const bool inBlock = x.x() > 0.9 && x.x() < 1.02 && x.y() > 0.275 && x.y() < 0.395 && x.z() < 0.45;
+                clear &= !inBlock && x.x() > 0 && x.x() < 1.6 && x.y() > 0 && x.y() < 0.67 && x.z() > 0;
+            }
+        CHECK(clear);
+    }
+}
+
+TEST_CASE("simulate: a build-terrain mesh group as a rigid part", "[simulate]") {
+    test::ScratchDir dir("sim-mesh");
+    // A ramp at the far end of the obstacle tank (normal up and towards -x) and a
+    // second group, written as build-terrain writes meshes.
+    mesh::SurfaceMesh m;
+    m.nodes = {{1.3, 0, 0}, {1.6, 0, 0.1}, {1.6, 0.67, 0.1}, {1.3, 0.67, 0}, {5, 5, 5}, {6, 5, 5}, {5, 6, 5}};
+    m.addPart("ramp");
+    m.addPart("elsewhere");
+    m.triangles = {{0, 1, 2}, {0, 2, 3}, {4, 5, 6}};
+    m.trianglePart = {0, 0, 1};
+    mesh::writeMsh(m, dir / "parts.msh");
+    const std::string base = readText(caseFile("dambreak_obstacle3d"));
+    auto withRamp = [&](const std::string& file, const std::string& group) {
+        const fs::path p = dir / "case.toml";
+        std::ofstream(p) << base << "\n[[rigid]]\nname = \"ramp\"\ntype = \"mesh\"\nfile = \"" << file
+                         << "\"\ngroup = \"" << group << "\"\n";
+        return p;
+    };
+    const std::vector<std::string> tiny = {"--set", "simulate.particle_spacing=0.067", "--set", "simulate.end_time=0.02"};
+    const Run ok = simulate(withRamp("parts.msh", "ramp"), dir / "ok", tiny);
+    INFO(ok.log);
+    REQUIRE(ok.exitCode == 0);
+    checkOutputs(dir / "ok");
+    CHECK(readText(dir / "ok/simulate/probes.csv").find("ramp_fz_N") != std::string::npos);
+
+    const Run noGroup = simulate(withRamp("parts.msh", "dam"), dir / "nogroup", tiny);
+    CHECK(noGroup.exitCode == 2);
+    CHECK(noGroup.log.find("rigid[2].file") != std::string::npos);
+    CHECK(noGroup.log.find("no physical group 'dam' (it has: ramp, elsewhere)") != std::string::npos);
+    CHECK_FALSE(fs::exists(dir / "nogroup"));
+
+    const Run noFile = simulate(withRamp("absent.msh", "ramp"), dir / "nofile", tiny);
+    CHECK(noFile.exitCode == 2);
+    CHECK(noFile.log.find("rigid[2].file = ") != std::string::npos);
+    CHECK(noFile.log.find("mesh file not found") != std::string::npos);
+    CHECK_FALSE(fs::exists(dir / "nofile"));
+}
+
+TEST_CASE("simulate: bad input is rejected before the run, naming the key", "[simulate]") {
+    test::ScratchDir dir("sim-bad");
+    struct Bad {
+        const char* what;
+        std::vector<std::string> sets;
+        std::vector<std::string> expected;  // substrings of the message
+    };
+    const std::vector<Bad> cases = {
+        {"fluid through the tank wall", {"fluid[0].max=[0.95, 0, 0.1143]"}, {"fluid[0] overlaps rigid[0] 'tank'"}},
+        {"fluid below the floor", {"fluid[0].min=[0, 0, -0.02]"}, {"fluid[0] overlaps rigid[0]"}},
+        {"L0 larger than the fluid", {"simulate.particle_spacing=0.1"},
+         {"simulate.particle_spacing = 0.1", "larger than the fluid domain"}},
+        {"h above 1.5 L0", {"simulate.h_over_L0=1.6"}, {"simulate.h_over_L0 = 1.6", "(1, 1.5]"}},
+        {"h at L0", {"simulate.h_over_L0=1.0"}, {"simulate.h_over_L0 = 1.0", "(1, 1.5]"}},
+        {"c0 below 10 x free fall", {"material[0].c0=10"}, {"material[0].c0 = 10", "free fall", "14.9"}},
+        {"unknown material", {"fluid[0].material=mud"}, {"fluid[0].material = \"mud\"", "unknown material", "water"}},
+        {"misspelt key", {"simulate.end_tme=1"}, {"unknown key 'simulate.end_tme'", "did you mean 'simulate.end_time'"}},
+        {"key of another model", {"material[0].tau_y=5"}, {"material[0].tau_y = 5", "bingham"}},
+        {"inverted fluid box", {"fluid[0].max=[-0.1, 0, 0.1143]"}, {"fluid[0].max", "must exceed"}},
+        {"2D gravity out of plane", {"simulate.gravity=[0, -9.81, 0]"}, {"simulate.gravity", "y component"}},
+        {"nothing to resume", {}, {"--resume", "nothing to resume"}},
+    };
+    int k = 0;
+    for (const auto& c : cases) {
+        const fs::path out = dir / ("bad" + std::to_string(k++));
+        std::vector<std::string> args;
+        for (const auto& s : c.sets) args.insert(args.end(), {"--set", s});
+        if (std::string(c.what) == "nothing to resume") args.push_back("--resume");
+        const Run r = simulate(caseFile("dambreak2d"), out, args);
+        INFO(c.what << "\n" << r.log);
+        CHECK(r.exitCode == 2);
+        CHECK((c.sets.empty() || r.log.find(caseFile("dambreak2d").string()) != std::string::npos));
+        for (const auto& e : c.expected) CHECK(r.log.find(e) != std::string::npos);
+        CHECK_FALSE(fs::exists(out / "simulate"));
+        CHECK_FALSE(fs::exists(out / "simulate.partial"));
+    }
+    // A fluid block inside the 3D obstacle.
+    const Run inBlock = simulate(caseFile("dambreak_obstacle3d"), dir / "inblock",
+                                 {"--set", "fluid[0].min=[0.92, 0.3, 0.05]", "--set", "fluid[0].max=[1.0, 0.38, 0.2]",
+                                  "--set", "simulate.particle_spacing=0.02"});
+    INFO(inBlock.log);
+    CHECK(inBlock.exitCode == 2);
+    CHECK(inBlock.log.find("fluid[0] overlaps rigid[1] 'block' (box)") != std::string::npos);
+    CHECK_FALSE(fs::exists(dir / "inblock"));
+}
