@@ -167,7 +167,7 @@ int simulate(const CaseFile& cf, const SimulateOptions& o) {
         checkpoints.advance(0.0);
     }
     const double mass0 = totalMass(solver.particles());
-    spdlog::info("simulate: {} particles ({}D, L0 = {} m, h = {} m), {} materials (c0 = {:.4g} m/s for velocity "
+    spdlog::info("simulate: {} particles ({}D, L0 = {:.4g} m, h = {:.4g} m), {} materials (c0 = {:.4g} m/s for velocity "
                  "scale {:.4g} m/s), {} wall parts, {} threads; to t = {} s, snapshots every {} s",
                  solver.particles().size(), sc.config.dim, sc.config.particle_spacing, solver.kernel().h(),
                  sc.materials.size(), sc.materials[0].c0, sc.velocityScale, parts, omp_get_max_threads(), sc.endTime,

@@ -46,7 +46,7 @@ void SimulateProgress::finish(double time, std::int64_t step) {
 void SimulateProgress::print(double time, std::int64_t step, bool final) {
     const double elapsed = elapsedSeconds();
     const double rate = elapsed > 0 ? (time - t0_) / elapsed : 0.0;  // simulated s per wall s
-    const double eta = rate > 0 ? (tEnd_ - time) / rate : NAN;
+    const double eta = rate > 0 ? std::max(0.0, tEnd_ - time) / rate : NAN;
     const std::string line =
         fmt::format("t = {:.4g} / {:.4g} s  {:5.1f}%  step {}  {:.0f} steps/s  ETA {}", time, tEnd_,
                     100.0 * std::min(1.0, time / tEnd_), step, stepsPerSecond(step), clock(eta));
