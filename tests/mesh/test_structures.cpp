@@ -4,6 +4,7 @@
 #include "mesh/SurfaceMesh.hpp"
 #include "terrain/Error.hpp"
 
+#include "SyntheticDem.hpp"
 #include "TestSupport.hpp"
 
 #include <catch2/catch.hpp>
@@ -20,17 +21,7 @@ constexpr double X0 = 552000, Y0 = 3141000;  // UTM-like, as in real cases
 // Inclined plane z = 100 + 0.1 (x - X0) + 0.05 (y - Y0) on 1 m cells over 100 x 100 m.
 double ground(double x, double y) { return 100 + 0.1 * (x - X0) + 0.05 * (y - Y0); }
 
-Heightfield planeDem() {
-    GridSpec g;
-    g.xmin = X0;
-    g.ymax = Y0 + 100;
-    g.cell = 1;
-    g.nx = g.ny = 100;
-    Heightfield dem(g, Crs{});
-    for (int j = 0; j < g.ny; ++j)
-        for (int i = 0; i < g.nx; ++i) dem.at(i, j) = static_cast<float>(ground(g.centreX(i), g.centreY(j)));
-    return dem;
-}
+Heightfield planeDem() { return test::functionDem(X0, Y0 + 100, 1, 100, ground); }
 
 StructureSpec wall(std::vector<Vec2> crest, double thickness, double height) {
     StructureSpec s;

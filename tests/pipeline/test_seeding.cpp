@@ -4,6 +4,7 @@
 #include "pipeline/seeding/SourceFill.hpp"
 #include "terrain/Error.hpp"
 
+#include "SyntheticDem.hpp"
 #include "YohutagawaData.hpp"
 
 #include <catch2/catch.hpp>
@@ -21,18 +22,7 @@ constexpr double X0 = 552000, Y0 = 3141000;
 constexpr double kGx = 0.2, kGy = -0.1;  // plane gradient
 double plane(double x, double y) { return 100 + kGx * (x - X0) + kGy * (y - Y0); }
 
-Heightfield planeDem(double gx = kGx, double gy = kGy) {
-    GridSpec g;
-    g.xmin = X0;
-    g.ymax = Y0 + 100;
-    g.cell = 1;
-    g.nx = g.ny = 100;
-    Heightfield dem(g, Crs{});
-    for (int j = 0; j < g.ny; ++j)
-        for (int i = 0; i < g.nx; ++i)
-            dem.at(i, j) = static_cast<float>(100 + gx * (g.centreX(i) - X0) + gy * (g.centreY(j) - Y0));
-    return dem;
-}
+Heightfield planeDem() { return test::functionDem(X0, Y0 + 100, 1, 100, plane); }
 
 const std::vector<Ring> kSquare = {{{X0 + 20, Y0 + 20}, {X0 + 60, Y0 + 20}, {X0 + 60, Y0 + 60}, {X0 + 20, Y0 + 60}}};
 
