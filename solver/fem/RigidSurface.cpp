@@ -110,7 +110,9 @@ void RigidSurface::buildPseudoNormals() {
         const auto& tri = mesh_.triangles[t];
         for (int k = 0; k < 3; ++k) {
             const int u = tri[k], v = tri[(k + 1) % 3], w = tri[(k + 2) % 3];
-            edgeSum[key(u, v)] += faceNormal_[t];
+            // try_emplace with an explicit zero: a default-constructed Eigen vector is
+            // uninitialised, and garbage here flips the sign of edge contacts.
+            edgeSum.try_emplace(key(u, v), Vec3::Zero()).first->second += faceNormal_[t];
             const Vec3 e1 = (mesh_.nodes[v] - mesh_.nodes[u]).normalized();
             const Vec3 e2 = (mesh_.nodes[w] - mesh_.nodes[u]).normalized();
             vertexNormal_[u] += std::acos(std::clamp(e1.dot(e2), -1.0, 1.0)) * faceNormal_[t];
