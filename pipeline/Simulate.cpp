@@ -11,6 +11,7 @@
 #include <csignal>
 #include <cstdio>
 #include <fstream>
+#include <limits>
 #include <memory>
 #include <unistd.h>
 
@@ -115,6 +116,10 @@ int simulate(const CaseFile& cf, const SimulateOptions& o) {
     std::vector<Vec3> impulse(parts, Vec3::Zero());  // on each part since the last probe row, N s
     double probeSince = 0.0;
     std::unique_ptr<io::ProbeFile> probes;
+    // Energy available to the flow: potential over the case height plus kinetic at the
+    // velocity scale (which covers the initial speeds). Walls do no net work, so more
+    // than twice that is an instability, not physics.
+    double energyBound = std::numeric_limits<double>::infinity();  // set once the particles exist
 
     auto writeCheckpoint = [&] {
         std::vector<double> J;
@@ -131,10 +136,11 @@ int simulate(const CaseFile& cf, const SimulateOptions& o) {
         const double span = s.time - probeSince;
         for (std::size_t k = 0; k < parts; ++k)
             row.partForces.push_back(instantaneous || !(span > 0) ? solver.partForces()[k] : Vec3(impulse[k] / span));
-        if (!std::isfinite(row.kineticEnergy))
-            throw std::runtime_error(fmt::format("the run diverged at t = {} s (step {}): the kinetic energy is not "
-                                                 "finite; try a smaller simulate.cfl or a larger material c0",
-                                                 s.time, s.step));
+        if (!std::isfinite(row.kineticEnergy) || row.kineticEnergy > energyBound)
+            throw std::runtime_error(fmt::format("the run diverged at t = {} s (step {}, dt = {:.3g} s limited by {}): "
+                                                 "kinetic energy {:.4g} J exceeds twice the energy available to the "
+                                                 "flow ({:.4g} J); try a smaller simulate.cfl or a larger material c0",
+                                                 s.time, s.step, s.dt, row.criterion, row.kineticEnergy, energyBound));
         probes->write(row);
         std::fill(impulse.begin(), impulse.end(), Vec3::Zero());
         probeSince = s.time;
@@ -167,6 +173,7 @@ int simulate(const CaseFile& cf, const SimulateOptions& o) {
         checkpoints.advance(0.0);
     }
     const double mass0 = totalMass(solver.particles());
+    energyBound = 2.0 * mass0 * (sc.config.gravity.norm() * sc.fallHeight + 0.5 * sc.velocityScale * sc.velocityScale);
     spdlog::info("simulate: {} particles ({}D, L0 = {:.4g} m, h = {:.4g} m), {} materials (c0 = {:.4g} m/s for velocity "
                  "scale {:.4g} m/s), {} wall parts, {} threads; to t = {} s, snapshots every {} s",
                  solver.particles().size(), sc.config.dim, sc.config.particle_spacing, solver.kernel().h(),
@@ -225,7 +232,7 @@ int simulate(const CaseFile& cf, const SimulateOptions& o) {
     }
     progress.finish(solver.time(), solver.stepCount());
 
-    const double mass = totalMass(solver.particles());
+    const double massEnd = totalMass(solver.particles());
     nlohmann::json summary = {
         {"case", {{"file", cf.file().string()}, {"name", cf.string("case.name")}}},
         {"particles", solver.particles().size()},
@@ -241,8 +248,8 @@ int simulate(const CaseFile& cf, const SimulateOptions& o) {
         {"steps_per_second", progress.stepsPerSecond(solver.stepCount())},
         {"particle_steps_per_second", progress.stepsPerSecond(solver.stepCount()) * double(solver.particles().size())},
         {"pair_interactions_last_step", solver.lastPairCount()},
-        {"mass_kg", mass},
-        {"mass_change_relative", mass0 > 0 ? (mass - mass0) / mass0 : 0.0},
+        {"mass_kg", massEnd},
+        {"mass_change_relative", mass0 > 0 ? (massEnd - mass0) / mass0 : 0.0},
         {"parts", solver.partNames()},
     };
     std::ofstream(dir / "summary.json") << summary.dump(2) << '\n';

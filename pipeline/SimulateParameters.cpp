@@ -43,12 +43,12 @@ std::vector<ParamSpec> simulateParameters() {
         {.key = "simulate.threads", .type = T::Integer, .defaultValue = 0LL, .min = 0, .max = 1024,
          .doc = "OpenMP threads, 0 = all cores; `--threads` overrides it."},
         {.key = "simulate.velocity_scale", .type = T::Number, .unit = "m/s",
-         .defaultText = "sqrt(2 |g| H + v0^2): H from the lowest wall or fluid point to the highest fluid point, v0 the largest initial speed",
+         .defaultText = "sqrt(2 g H + v0^2): g the magnitude of gravity, H from the lowest wall or fluid point to the highest fluid point, v0 the largest initial speed",
          .min = 0, .max = inf, .minExclusive = true,
          .doc = "Largest flow speed expected; every material's c0 must be at least 10 times it (weak "
                 "compressibility, density errors near 1%)."},
         {.key = "simulate.cfl", .type = T::Number, .defaultValue = c.cfl, .min = 0, .max = 0.5, .minExclusive = true,
-         .doc = "Courant number C in dt = C h / (c_max + |v|_max) (PHYSICS.md 7)."},
+         .doc = "Courant number C in dt = C h / (c_max + v_max) (PHYSICS.md 7)."},
         {.key = "simulate.dt_max", .type = T::Number, .unit = "s", .defaultText = "none", .min = 0, .max = inf,
          .minExclusive = true, .doc = "Upper bound on the time step."},
         {.key = "simulate.av_alpha", .type = T::Number, .defaultValue = c.av_alpha, .min = 0, .max = 1,
@@ -112,7 +112,7 @@ std::vector<ParamSpec> simulateParameters() {
 
         // [[rigid]]: walls and obstacles.
         {.key = "rigid[].name", .type = T::String, .required = true,
-         .doc = "Part name in probes.csv (open tanks: <name>.floor, <name>.x-, ...)."},
+         .doc = "Part name in probes.csv (open tanks: `NAME.floor`, `NAME.x-`, `NAME.x+`, `NAME.y-`, `NAME.y+`)."},
         {.key = "rigid[].type", .type = T::Choice, .choices = {"open_tank", "box", "cylinder", "mesh"},
          .required = true,
          .doc = "open_tank: box walls open at the top, fluid inside; box: closed block, fluid outside; "

@@ -58,9 +58,19 @@ pid_t start(const std::vector<std::string>& args, const fs::path& log) {
     return pid;
 }
 
-Run finish(pid_t pid, const fs::path& log) {
+// Waits for the child; one that runs past the deadline (a stalled time step) is killed
+// and reported as exit code -1, so a broken solver fails the test instead of hanging it.
+Run finish(pid_t pid, const fs::path& log, int deadlineSeconds = 120) {
     int status = 0;
-    waitpid(pid, &status, 0);
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(deadlineSeconds);
+    while (waitpid(pid, &status, WNOHANG) == 0) {
+        if (std::chrono::steady_clock::now() > deadline) {
+            kill(pid, SIGKILL);
+            waitpid(pid, &status, 0);
+            return {-1, readText(log) + "\n(killed after " + std::to_string(deadlineSeconds) + " s)"};
+        }
+        std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
     return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, readText(log)};
 }
 
@@ -344,4 +354,39 @@ TEST_CASE("simulate: bad input is rejected before the run, naming the key", "[si
     CHECK(inBlock.exitCode == 2);
     CHECK(inBlock.log.find("fluid[0] overlaps rigid[1] 'block' (box)") != std::string::npos);
     CHECK_FALSE(fs::exists(dir / "inblock"));
+}
+
+TEST_CASE("simulate: the dam-break surge flows around a 2D cylinder, not into it", "[simulate]") {
+    test::ScratchDir dir("sim-cyl");
+    const std::string base = readText(caseFile("dambreak2d"));
+    auto withCylinder = [&](double x, double z) {
+        const auto p = dir / "case.toml";
+        std::ofstream(p) << base << "\n[[rigid]]\nname = \"cyl\"\ntype = \"cylinder\"\naxis = \"y\"\ncenter = [" << x
+                         << ", 0, " << z << "]\nradius = 0.015\nheight = 1.0\n";
+        return p;
+    };
+    const std::vector<std::string> tiny = {"--set", "simulate.particle_spacing=0.005715", "--set",
+                                           "simulate.end_time=0.12"};
+    // Cylinder 2.6 L0 above the floor, in the path of the surge (front at x = 0.1 m near t = 0.05 s).
+    const Run r = simulate(withCylinder(0.1, 0.03), dir / "out", tiny);
+    INFO(r.log);
+    REQUIRE(r.exitCode == 0);
+    const auto snaps = checkOutputs(dir / "out");
+    bool outside = true;
+    double reached = 0;
+    for (const auto& s : snaps)
+        for (const auto& x : s.particles.x) {
+            outside &= std::hypot(x.x() - 0.1, x.z() - 0.03) > 0.015;
+            reached = std::max(reached, x.x());
+        }
+    INFO("front reached x = " << reached << " m");
+    CHECK(reached > 0.1 + 0.015);  // the surge passed the cylinder
+    CHECK(outside);
+    CHECK(readText(dir / "out/simulate/probes.csv").find("cyl_fx_N") != std::string::npos);
+
+    // A cylinder inside the water column is an overlap.
+    const Run bad = simulate(withCylinder(0.03, 0.05), dir / "bad", tiny);
+    CHECK(bad.exitCode == 2);
+    CHECK(bad.log.find("fluid[0] overlaps rigid[1] 'cyl' (cylinder)") != std::string::npos);
+    CHECK_FALSE(fs::exists(dir / "bad"));
 }
