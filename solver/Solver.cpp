@@ -8,6 +8,7 @@
 #include <spdlog/spdlog.h>
 
 #include "solver/coupling/SurfaceContact.hpp"
+#include "solver/coupling/MirrorWall.hpp"
 #include "solver/sph/ArtificialViscosity.hpp"
 #include "solver/sph/BinghamViscosity.hpp"
 #include "solver/sph/Continuity.hpp"
@@ -42,7 +43,7 @@ int Solver::addWalls(TriangleSurface surface, const std::string& where) {
     if (ready_) throw std::logic_error("Solver::addWalls after initialize()");
     const int offset = static_cast<int>(partNames_.size());
     for (const auto& n : surface.partNames) partNames_.push_back(n);
-    walls_.emplace_back(std::move(surface), config_.particle_spacing, where);
+    walls_.emplace_back(std::move(surface), kernel_.support(), where);  // mirror images reach 2h
     wallPartOffset_.push_back(offset);
     return offset;
 }
@@ -63,6 +64,11 @@ void Solver::prepare() {
     soundSpeed_.resize(n);
     sOverRho2_.resize(n);
     pairCount_.resize(n);
+    wallHitCount_.resize(n);
+    wallHits_.resize(n * maxWallHits);
+    wallForce_.resize(n * maxWallHits);
+    imageCount_.resize(n);
+    imageMask_.resize(n * maxImages);
     partForceByThread_.assign(std::size_t(omp_get_max_threads()) * partNames_.size(), Vec3::Zero());
     state_.partForces.resize(partNames_.size(), Vec3::Zero());
     // Contact step limit: the segment penalty must stay below leapfrog's stability bound
@@ -85,8 +91,9 @@ void Solver::initialize() {
     state_ = SolverState{};
     state_.partForces.assign(partNames_.size(), Vec3::Zero());
     updateNeighbours();
+    findWallHits();
+    updateKinematics(0.0);
     updatePressure();
-    updateDeviatoricStress(0.0);
     computeRates();
     contactWalls(chooseTimeStep().dt);
 }
@@ -105,8 +112,9 @@ StepInfo Solver::step() {
     drift(dt);
     ++state_.step;
     updateNeighbours();
+    findWallHits();
+    updateKinematics(dt);
     updatePressure();
-    updateDeviatoricStress(dt);
     computeRates();
     contactWalls(dt);
     kick(0.5 * dt);
@@ -120,7 +128,7 @@ StepLimit Solver::chooseTimeStep() const {
     const Particles& P = particles_;
     const auto n = static_cast<std::int64_t>(P.size());
     double cMax = 0.0, vMax = 0.0, aMax = 0.0, nuMax = 0.0;
-#pragma omp parallel for schedule(static) reduction(max : cMax, vMax, aMax, nuMax)
+#pragma omp parallel for schedule(static) reduction(max : cMax, vMax, aMax, nuMax) if (n >= parallelMinParticles)
     for (std::int64_t i = 0; i < n; ++i) {
         const MaterialParams& mat = materials_[P.material[i]];
         double c = murnaghan::soundSpeed(P.rho[i], mat);
@@ -139,7 +147,6 @@ void Solver::kick(double dt) {
     Particles& P = particles_;
     forEachParticle(P.size(), [&](std::size_t i) {
         P.v[i] += dt * P.a[i];
-        P.rho[i] += dt * P.drho[i];
     });
     Vec3 f = Vec3::Zero();  // serial: a fixed summation order
     for (const Vec3& fi : P.fc) f += fi;
@@ -159,6 +166,53 @@ void Solver::updateNeighbours() {
     }
 }
 
+void Solver::findWallHits() {
+    Particles& P = particles_;
+    const double R = kernel_.support();
+    forEachParticle(P.size(), [&](std::size_t i) {
+        WallHit* mine = &wallHits_[i * maxWallHits];
+        int count = 0;
+        for (std::size_t w = 0; w < walls_.size(); ++w) {
+            walls_[w].forEachPartHit(P.x[i], R, [&](const SurfaceHit& hit) {
+                // Keep the nearest maxWallHits (insertion by |distance|, ties by arrival).
+                int k = count < maxWallHits ? count++ : maxWallHits;
+                if (k == maxWallHits && !(std::abs(hit.distance) < std::abs(mine[k - 1].hit.distance))) return;
+                if (k == maxWallHits) k = maxWallHits - 1;
+                while (k > 0 && std::abs(hit.distance) < std::abs(mine[k - 1].hit.distance)) {
+                    mine[k] = mine[k - 1];
+                    --k;
+                }
+                mine[k] = {hit, int(w)};
+                if (config_.dim == 2) {  // plane flow: a y component from rounding would grow
+                    mine[k].hit.normal.y() = 0.0;  // (compressed lattices buckle out of plane)
+                    mine[k].hit.normal.normalize();
+                }
+            });
+        }
+        wallHitCount_[i] = std::uint8_t(count);
+        // Image sets: every single plane, and combinations of mutually orthogonal planes.
+        int images = 0;
+        for (unsigned mask = 1; mask < (1u << count); ++mask) {
+            bool orthogonal = true;
+            for (int a = 0; a < count && orthogonal; ++a)
+                for (int b = a + 1; b < count && orthogonal; ++b)
+                    if (((mask >> a) & 1u) && ((mask >> b) & 1u))
+                        orthogonal = std::abs(mine[a].hit.normal.dot(mine[b].hit.normal)) < mirror_wall::orthogonalTolerance;
+            if (orthogonal) imageMask_[i * maxImages + images++] = std::uint8_t(mask);
+        }
+        imageCount_[i] = std::uint8_t(images);
+    });
+}
+
+int Solver::wallPlanes(std::size_t i, mirror_wall::Plane* planes) const {
+    const int count = wallHitCount_[i];
+    for (int k = 0; k < count; ++k) {
+        const SurfaceHit& hit = wallHits_[i * maxWallHits + k].hit;
+        planes[k] = {hit.normal, std::max(hit.distance, 0.0)};
+    }
+    return count;
+}
+
 void Solver::updatePressure() {
     Particles& P = particles_;
     forEachParticle(P.size(), [&](std::size_t i) {
@@ -169,16 +223,42 @@ void Solver::updatePressure() {
     });
 }
 
-void Solver::updateDeviatoricStress(double dt) {
+// Density is a configuration variable, advanced with the positions (Monaghan 2005,
+// Rep. Prog. Phys. 68:1703, section 7): rho^{n+1} = rho^n + dt drho(x^{n+1}, v^{n+1/2}).
+// Kicking rho together with v instead (both from the same stale rates) is forward Euler
+// on the acoustic mode and grows without bound at CFL 0.25 (a column at rest explodes).
+// One pass gathers the velocity gradient and the density rate; a second applies them.
+void Solver::updateKinematics(double dt) {
     Particles& P = particles_;
-    const double R = kernel_.support();
+    const double R = kernel_.support(), R2 = R * R, h = kernel_.h(), delta = config_.delta_sph;
     forEachParticle(P.size(), [&](std::size_t i) {
         Mat3 L = Mat3::Zero();
+        double drho = 0.0;
+        const double c0i = materials_[P.material[i]].c0;
+        mirror_wall::Plane planes[maxWallHits];
+        const bool nearWall = wallPlanes(i, planes) > 0;
+        const std::uint8_t* masks = &imageMask_[i * maxImages];
         grid_.forEachNeighbor(P.x, i, R, [&](std::uint32_t j, const Vec3& xij, double r2) {
+            if (nearWall) {
+                for (int k = 0; k < imageCount_[i]; ++k) {
+                    Vec3 xi, shift;
+                    if (!mirror_wall::image(planes, masks[k], xij, xi, shift)) continue;
+                    const double ri2 = xi.squaredNorm();
+                    if (!(ri2 < R2)) continue;
+                    const Vec3 gW = kernel_.gradW(xi, std::sqrt(ri2));
+                    const Vec3 vij = P.v[i] - mirror_wall::reflect(P.v[j], planes, masks[k]);
+                    L -= velocity_gradient::pair(P.m[j], P.rho[j], vij, gW);
+                    drho += continuity::pair(P.m[j], vij, gW);
+                }
+            }
             if (j == i) return;
             const Vec3 gW = kernel_.gradW(xij, std::sqrt(r2));
-            L += velocity_gradient::pair(P.m[j], P.rho[j], P.v[j] - P.v[i], gW);
+            const Vec3 vij = P.v[i] - P.v[j];
+            L -= velocity_gradient::pair(P.m[j], P.rho[j], vij, gW);
+            drho += continuity::pair(P.m[j], vij, gW);
+            if (delta > 0.0) drho += density_diffusion::pair(delta, h, c0i, P.rho[i], P.rho[j], P.m[j], xij, r2, gW);
         });
+        P.drho[i] = drho;
         const MaterialParams& mat = materials_[P.material[i]];
         const Sym3 D = velocity_gradient::strainRate(L);
         if (mat.model == MaterialModel::Null) {
@@ -189,32 +269,56 @@ void Solver::updateDeviatoricStress(double dt) {
             P.epsp[i] = next.epsp;
             P.muEff[i] = 0.0;
         }
+    });
+    forEachParticle(P.size(), [&](std::size_t i) {  // after the gather: rho_j was read above
+        P.rho[i] += dt * P.drho[i];
         sOverRho2_[i] = P.s[i] * (1.0 / (P.rho[i] * P.rho[i]));
     });
 }
 
 void Solver::computeRates() {
     Particles& P = particles_;
-    const double R = kernel_.support(), h = kernel_.h();
+    const double R = kernel_.support(), R2 = R * R, h = kernel_.h();
     const Vec3 g = gravity::acceleration(config_.gravity);
-    const double alpha = config_.av_alpha, beta = config_.av_beta, delta = config_.delta_sph;
+    const double alpha = config_.av_alpha, beta = config_.av_beta;
     forEachParticle(P.size(), [&](std::size_t i) {
-        double drho = 0.0;
         Vec3 acc = Vec3::Zero();
         std::int64_t pairs = 0;
-        const double c0i = materials_[P.material[i]].c0;
+        mirror_wall::Plane planes[maxWallHits];
+        const int nPlanes = wallPlanes(i, planes);
+        Vec3* wallAcc = &wallForce_[i * maxWallHits];
+        for (int k = 0; k < nPlanes; ++k) wallAcc[k] = Vec3::Zero();
+        const std::uint8_t* masks = &imageMask_[i * maxImages];
         grid_.forEachNeighbor(P.x, i, R, [&](std::uint32_t j, const Vec3& xij, double r2) {
+            for (int k = 0; k < imageCount_[i]; ++k) {  // mirror images of j (near walls only)
+                Vec3 xi, shift;
+                if (!mirror_wall::image(planes, masks[k], xij, xi, shift)) continue;
+                const double ri2 = xi.squaredNorm();
+                if (!(ri2 < R2)) continue;
+                ++pairs;
+                const MaterialParams& mj = materials_[P.material[j]];
+                const double pj = std::max(P.p[j] + P.rho[j] * g.dot(shift), mj.p_cut);
+                const double cj = soundSpeed_[j], rhoj = P.rho[j] + (pj - P.p[j]) / (cj * cj);
+                const Vec3 gW = kernel_.gradW(xi, std::sqrt(ri2));
+                const Vec3 vij = P.v[i] - mirror_wall::reflect(P.v[j], planes, masks[k]);
+                const double pi = artificial_viscosity::pi(vij, xi, ri2, h, soundSpeed_[i], cj, P.rho[i], rhoj, alpha, beta);
+                const Vec3 a = momentum::pair(P.m[j], pOverRho2_[i], pj / (rhoj * rhoj), sOverRho2_[i],
+                                              mirror_wall::reflect(sOverRho2_[j], planes, masks[k]), pi, gW);
+                // The wall carries the image's force; a corner image is shared by its planes.
+                const unsigned mask = masks[k];
+                const Vec3 share = a / double(mirror_wall::planeCount(mask));
+                for (int q = 0; q < nPlanes; ++q)
+                    if ((mask >> q) & 1u) wallAcc[q] += share;
+            }
             if (j == i) return;
             ++pairs;
             const Vec3 gW = kernel_.gradW(xij, std::sqrt(r2));
             const Vec3 vij = P.v[i] - P.v[j];
-            drho += continuity::pair(P.m[j], vij, gW);
-            if (delta > 0.0) drho += density_diffusion::pair(delta, h, c0i, P.rho[i], P.rho[j], P.m[j], xij, r2, gW);
             const double pi = artificial_viscosity::pi(vij, xij, r2, h, soundSpeed_[i], soundSpeed_[j], P.rho[i],
                                                        P.rho[j], alpha, beta);
             acc += momentum::pair(P.m[j], pOverRho2_[i], pOverRho2_[j], sOverRho2_[i], sOverRho2_[j], pi, gW);
         });
-        P.drho[i] = drho;
+        for (int k = 0; k < nPlanes; ++k) wallAcc[k] *= P.m[i];  // now a force, N
         P.a[i] = acc + g;
         pairCount_[i] = pairs;
     });
@@ -223,29 +327,35 @@ void Solver::computeRates() {
     lastPairs_ = total;
 }
 
+// Wall forces on each particle: the mirror images behind the walls (computeRates) and
+// the penalty contact that keeps particles out (PHYSICS.md 5).
+// Their reactions go to the wall parts.
 void Solver::contactWalls(double dt) {
     Particles& P = particles_;
     const std::size_t nParts = partNames_.size();
     const std::size_t slots = std::size_t(omp_get_max_threads()) * nParts;
     if (partForceByThread_.size() < slots) partForceByThread_.resize(slots);  // thread count raised
     std::fill(partForceByThread_.begin(), partForceByThread_.end(), Vec3::Zero());
-    const double rc = 0.5 * config_.particle_spacing, query = config_.particle_spacing;
+    const double rc = 0.5 * config_.particle_spacing;
     const auto n = static_cast<std::int64_t>(P.size());
-#pragma omp parallel
+#pragma omp parallel if (n >= parallelMinParticles)
     {
         Vec3* mine = partForceByThread_.data() + std::size_t(omp_get_thread_num()) * nParts;
 #pragma omp for schedule(static)
         for (std::int64_t i = 0; i < n; ++i) {
-            const surface_contact::Slave slave{P.x[i], P.v[i], P.m[i], rc, materials_[P.material[i]].bulkModulus()};
+            const MaterialParams& mat = materials_[P.material[i]];
+            const surface_contact::Slave slave{P.x[i], P.v[i], P.m[i], rc, mat.bulkModulus()};
             Vec3 f = Vec3::Zero();
-            for (std::size_t w = 0; w < walls_.size(); ++w) {
-                walls_[w].forEachPartHit(P.x[i], query, [&](const SurfaceHit& hit) {
-                    const Vec3 fh = surface_contact::force(walls_[w], hit, slave, dt, config_.contact);
-                    f += fh;
-                    mine[wallPartOffset_[w] + hit.part] -= fh;  // reaction on the structure
-                });
+            for (int k = 0; k < wallHitCount_[i]; ++k) {
+                const auto& [hit, w] = wallHits_[std::size_t(i) * maxWallHits + k];
+                const Vec3 fh = wallForce_[std::size_t(i) * maxWallHits + k] +
+                                surface_contact::force(walls_[w], hit, slave, dt, config_.contact);
+                f += fh;
+                mine[wallPartOffset_[w] + hit.part] -= fh;  // reaction on the structure
             }
-            if (config_.dim == 2) f.y() = 0.0;  // plane flow: rounding in the closest point must not push y off 0
+            // Plane flow: rounding in the closest point must not push y off 0 (a 2D run
+            // with y != 0 cannot be resumed; tests/solver/test_io.cpp checkpoint test).
+            if (config_.dim == 2) f.y() = 0.0;
             P.fc[i] = f;
             P.a[i] += f / P.m[i];
         }

@@ -24,6 +24,10 @@
 
 namespace sabo::solver {
 
+namespace mirror_wall {
+struct Plane;
+}
+
 struct StepInfo {
     std::int64_t step;       // index of the step just taken (1 = first)
     double time;             // s, after the step
@@ -79,9 +83,11 @@ private:
     void kick(double dt);
     void drift(double dt);
     void updateNeighbours();
+    void findWallHits();  // nearest wall parts within 2h of each particle, kept for the step
+    int wallPlanes(std::size_t i, mirror_wall::Plane* planes) const;  // from the hits of i
+    void updateKinematics(double dt);  // velocity gradient -> stress; density rate -> rho
     void updatePressure();
-    void updateDeviatoricStress(double dt);
-    void computeRates();
+    void computeRates();  // momentum (pressure, stress, artificial viscosity) + gravity
     void contactWalls(double dt);
 
     SolverConfig config_;
@@ -101,6 +107,16 @@ private:
     std::vector<double> pOverRho2_, soundSpeed_;
     std::vector<Sym3> sOverRho2_;
     std::vector<std::int64_t> pairCount_;
+    struct WallHit {
+        SurfaceHit hit;
+        int wall;  // index into walls_
+    };
+    static constexpr int maxWallHits = 4;  // floor + two side walls + one structure
+    std::vector<WallHit> wallHits_;        // maxWallHits slots per particle
+    std::vector<std::uint8_t> wallHitCount_;
+    std::vector<Vec3> wallForce_;  // N, mirror-image force per hit slot (computeRates)
+    static constexpr int maxImages = (1 << maxWallHits) - 1;
+    std::vector<std::uint8_t> imageMask_, imageCount_;  // per particle: plane sets to mirror across
     std::vector<Vec3> partForceByThread_;  // threads x parts, reduced in thread order
 };
 

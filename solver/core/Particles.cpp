@@ -7,7 +7,7 @@ template <class T>
 void permuteField(std::vector<T>& field, const std::vector<std::uint32_t>& order, std::vector<T>& scratch) {
     scratch.resize(field.size());
     const auto n = static_cast<std::int64_t>(order.size());
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n >= 4096)  // as forEachParticle
     for (std::int64_t k = 0; k < n; ++k) scratch[k] = field[order[k]];
     field.swap(scratch);
 }

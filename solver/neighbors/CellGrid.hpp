@@ -72,10 +72,15 @@ private:
 // Runs f(i) for every particle index in [0, n), OpenMP-parallel (static schedule).
 // Gather-style pair loops put the neighbour walk inside f, each i writing only its own
 // outputs, so results do not depend on the thread count.
+// Below parallelMinParticles the loop runs on the calling thread: a parallel region costs
+// a barrier, and on a loaded machine a barrier waits for a descheduled thread (ms), which
+// made an 800-particle test take minutes. Results are identical either way.
+constexpr std::int64_t parallelMinParticles = 4096;
+
 template <class F>
 void forEachParticle(std::size_t n, F&& f) {
     const auto count = static_cast<std::int64_t>(n);
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (count >= parallelMinParticles)
     for (std::int64_t i = 0; i < count; ++i) f(static_cast<std::size_t>(i));
 }
 

@@ -1,0 +1,93 @@
+#pragma once
+// Shared pieces of the SPH validation tests: conservation sums, reference CSV reader and
+// a 2D dam-break setup (column a x n2 a against the left wall of an open box).
+#include <cmath>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "TestSupport.hpp"
+#include "solver/Solver.hpp"
+#include "solver/core/ParticleFill.hpp"
+
+namespace sabo::test {
+
+using solver::Vec3;
+
+inline Vec3 totalMomentum(const solver::Particles& p) {
+    Vec3 s = Vec3::Zero();
+    for (std::size_t i = 0; i < p.size(); ++i) s += p.m[i] * p.v[i];
+    return s;
+}
+inline double totalMass(const solver::Particles& p) {
+    double s = 0;
+    for (double m : p.m) s += m;
+    return s;
+}
+inline double kineticEnergy(const solver::Particles& p) {
+    double s = 0;
+    for (std::size_t i = 0; i < p.size(); ++i) s += 0.5 * p.m[i] * p.v[i].squaredNorm();
+    return s;
+}
+
+struct Curve {
+    std::vector<double> T, Z;
+};
+// Reads "T,Z" CSV with '#' comments and a header line.
+inline Curve readCurve(const std::string& relPath) {
+    const auto path = sourceDir() / relPath;
+    std::ifstream in(path);
+    if (!in) throw std::runtime_error("cannot open " + path.string());
+    Curve c;
+    std::string line;
+    while (std::getline(in, line)) {
+        if (line.empty() || line[0] == '#' || line[0] == 'T') continue;
+        std::istringstream ss(line);
+        double t, z;
+        char comma;
+        ss >> t >> comma >> z;
+        c.T.push_back(t);
+        c.Z.push_back(z);
+    }
+    return c;
+}
+
+// 2D dam break: water column of width a and height n2*a at x in [0, a], box [0, length].
+struct DamBreak2D {
+    double a, L0, c0;
+    solver::Solver solver;
+
+    static solver::SolverConfig config(double L0) {
+        solver::SolverConfig c;
+        c.dim = 2;
+        c.particle_spacing = L0;
+        c.h_over_L0 = 1.3;
+        c.av_alpha = 0.02;
+        return c;
+    }
+    static solver::MaterialParams water(double c0) {
+        solver::MaterialParams m;
+        m.c0 = c0;
+        return m;
+    }
+    // c0Factor: sound speed as a multiple of the velocity scale sqrt(2 g H).
+    DamBreak2D(double a_, double n2, double length, int cellsAcross, double c0Factor)
+        : a(a_), L0(a_ / cellsAcross), c0(c0Factor * std::sqrt(2.0 * 9.81 * n2 * a_)),
+          solver(config(a_ / cellsAcross), {water(c0Factor * std::sqrt(2.0 * 9.81 * n2 * a_))}) {
+        solver::fillBox(solver.particles(), {0, 0, 0}, {a, 0, n2 * a}, L0, 2, 0, solver.materials()[0]);
+        solver::setHydrostatic(solver.particles(), 0, solver.materials()[0], n2 * a, 9.81);
+        solver.addWalls(solver::openBox({0, -L0, 0}, {length, L0, 2.0 * n2 * a}, 2), "tank");
+        solver.initialize();
+    }
+    // Surge front: the furthest particle's edge (centre + L0/2), over a.
+    double front() const {
+        double xmax = 0;
+        for (const Vec3& x : solver.particles().x) xmax = std::max(xmax, x.x());
+        return (xmax + 0.5 * L0) / a;
+    }
+    double timeScale() const { return std::sqrt(2.0 * 9.81 / a); }  // T = t * timeScale
+};
+
+}  // namespace sabo::test
