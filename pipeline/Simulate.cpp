@@ -26,6 +26,7 @@
 #include "solver/io/Checkpoint.hpp"
 #include "solver/io/Probes.hpp"
 #include "solver/io/Snapshot.hpp"
+#include "solver/io/Walls.hpp"
 #include "terrain/Error.hpp"
 
 namespace sabo {
@@ -112,6 +113,9 @@ int simulate(const CaseFile& cf, const SimulateOptions& o) {
     StagedOutput staged(o.outDir, {"simulate"}, o.resume ? StagedOutput::Start::Continue : StagedOutput::Start::Fresh);
     const fs::path dir = staged.partial("simulate");
     io::SnapshotSeries series(dir, sc.config.dim, materialNames);
+    std::vector<solver::TriangleSurface> walls;
+    for (const auto& r : sc.rigids) walls.push_back(r.surface);
+    io::writeWalls(dir, walls);
     Schedule outputs{sc.outputInterval}, probeRows{sc.probeInterval}, checkpoints{sc.checkpointInterval};
     std::vector<Vec3> impulse(parts, Vec3::Zero());  // on each part since the last probe row, N s
     double probeSince = 0.0;

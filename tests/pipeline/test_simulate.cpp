@@ -93,7 +93,8 @@ std::vector<solver::io::Snapshot> checkOutputs(const fs::path& out) {
     const fs::path dir = out / "simulate";
     REQUIRE(fs::is_directory(dir));
     CHECK_FALSE(fs::exists(out / "simulate.partial"));
-    for (const char* f : {"particles.xdmf", "probes.csv", "checkpoint.h5", "summary.json"}) CHECK(fs::exists(dir / f));
+    for (const char* f : {"particles.xdmf", "probes.csv", "checkpoint.h5", "summary.json", "walls.xdmf", "walls.h5"})
+        CHECK(fs::exists(dir / f));
     const auto files = snapshotFiles(dir);
     REQUIRE(files.size() >= 2);
     // The XDMF lists every snapshot file, in order, with its time.

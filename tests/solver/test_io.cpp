@@ -17,6 +17,7 @@
 #include "solver/io/ParticleFields.hpp"
 #include "solver/io/Probes.hpp"
 #include "solver/io/Snapshot.hpp"
+#include "solver/io/Walls.hpp"
 
 using namespace sabo;
 using namespace sabo::solver;
@@ -249,4 +250,27 @@ TEST_CASE("io: HDF5 errors name the file and the object", "[io]") {
     io::writeSnapshot(dir / "s.h5", randomParticles(3, 1), 0, 0, 3, {"w"});
     Particles p;
     CHECK_THROWS_WITH(io::readCheckpoint(dir / "s.h5", p), Catch::Contains("s.h5") && Catch::Contains("part_names"));
+}
+
+TEST_CASE("io: walls file holds every triangle with its global part index", "[io]") {
+    test::ScratchDir dir("io-walls");
+    const TriangleSurface tank = openBox({0, 0, 0}, {1, 1, 1}, 3, "tank.");  // 5 parts, 10 triangles
+    TriangleSurface plate;
+    plate.nodes = {{0, 0, 2}, {1, 0, 2}, {0, 1, 2}};
+    plate.triangles = {{0, 1, 2}};
+    plate.part = {0};
+    plate.partNames = {"plate"};
+    io::writeWalls(dir.path(), {tank, plate});
+    const auto f = io::hdf5::File::openReadOnly(dir / "walls.h5");
+    const auto part = f.root().read<std::int32_t>("part");
+    const auto tris = f.root().read<std::int32_t>("triangles");
+    const auto nodes = f.root().read<double>("nodes");
+    CHECK(part.size() == 11);
+    CHECK(part.back() == 5);  // the plate's part follows the tank's five
+    CHECK(*std::max_element(tris.begin(), tris.end()) == int(nodes.size() / 3) - 1);
+    CHECK(tris[3 * 10] == int(tank.nodes.size()));  // plate nodes offset past the tank's
+    CHECK(f.root().stringAttribute("part_names") == "tank.floor\ntank.x-\ntank.x+\ntank.y-\ntank.y+\nplate");
+    const std::string xml = readText(dir / "walls.xdmf");
+    CHECK(xml.find("TopologyType=\"Triangle\" NumberOfElements=\"11\"") != std::string::npos);
+    CHECK(xml.find("Dimensions=\"" + std::to_string(nodes.size() / 3) + " 3\"") != std::string::npos);
 }
