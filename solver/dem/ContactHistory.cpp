@@ -5,8 +5,16 @@ namespace sabo::solver::dem {
 void ContactHistory::reset(std::size_t n) {
     for (int b = 0; b < 2; ++b) {
         key_[b].assign(n * capacity_, 0);
-        spring_[b].assign(n * capacity_, Vec3::Zero());
+        spring_[b].assign(n * capacity_, ContactSprings{});
         count_[b].assign(n, 0);
+    }
+}
+
+void ContactHistory::addRows(std::size_t n) {
+    for (int b = 0; b < 2; ++b) {
+        key_[b].resize(n * capacity_, 0);
+        spring_[b].resize(n * capacity_, ContactSprings{});
+        count_[b].resize(n, 0);
     }
 }
 
@@ -16,7 +24,7 @@ void ContactHistory::grow() {
     const std::size_t n = rows();
     for (int b = 0; b < 2; ++b) {
         std::vector<std::int64_t> key(n * capacity_, 0);
-        std::vector<Vec3> spring(n * capacity_, Vec3::Zero());
+        std::vector<ContactSprings> spring(n * capacity_);
         for (std::size_t i = 0; i < n; ++i)
             for (int s = 0; s < count_[b][i]; ++s) {
                 key[i * capacity_ + s] = key_[b][i * old + s];

@@ -1,5 +1,5 @@
 #pragma once
-// Tangential springs that outlive a step, stored per grain row and keyed by the partner's
+// Contact springs (tangential and rolling, GrainContact.hpp) that outlive a step, stored per grain row and keyed by the partner's
 // stable id (grain id >= 0, or wallKey(part) < 0 for a surface part), never by index, so
 // neighbour-list rebuilds do not reset them. Each grain keeps its own copy of a pair's
 // spring (the partner stores the mirror image), which lets the pair loop be gather-style:
@@ -10,7 +10,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "solver/core/Vec3.hpp"
+#include "solver/dem/GrainContact.hpp"
 
 namespace sabo::solver::dem {
 
@@ -22,20 +22,22 @@ public:
 
     // Rows for n grains, all empty.
     void reset(std::size_t n);
+    // Grows to n rows (n >= rows()), keeping the existing ones; new rows are empty.
+    void addRows(std::size_t n);
     std::size_t rows() const { return count_[0].size(); }
     int capacity() const { return capacity_; }
 
-    // Spring of (i, partner) from the previous pass, zero if the contact is new.
-    Vec3 previous(std::size_t i, std::int64_t partner) const {
+    // Springs of (i, partner) from the previous pass, zero if the contact is new.
+    ContactSprings previous(std::size_t i, std::int64_t partner) const {
         const std::size_t base = i * capacity_;
         for (int s = 0; s < count_[prev_][i]; ++s)
             if (key_[prev_][base + s] == partner) return spring_[prev_][base + s];
-        return Vec3::Zero();
+        return {};
     }
     // Starts row i of the current pass.
     void beginRow(std::size_t i) { count_[1 - prev_][i] = 0; }
     // Records a spring; false if row i is full (the pass must be redone after grow()).
-    bool record(std::size_t i, std::int64_t partner, const Vec3& spring) {
+    bool record(std::size_t i, std::int64_t partner, const ContactSprings& spring) {
         const int cur = 1 - prev_;
         if (count_[cur][i] >= capacity_) return false;
         const std::size_t slot = i * capacity_ + count_[cur][i]++;
@@ -54,7 +56,7 @@ private:
     int capacity_;
     int prev_ = 0;
     std::vector<std::int64_t> key_[2];
-    std::vector<Vec3> spring_[2];
+    std::vector<ContactSprings> spring_[2];
     std::vector<int> count_[2];
 };
 

@@ -34,10 +34,9 @@ int DemStepper::addWalls(TriangleSurface surface, const std::string& where) {
     return first;
 }
 
-void DemStepper::initialize() {
-    Grains& G = grains_;
-    const std::size_t n = G.size();
-    for (std::size_t i = 0; i < n; ++i) {
+void DemStepper::checkGrains(std::size_t from) const {
+    const Grains& G = grains_;
+    for (std::size_t i = from; i < G.size(); ++i) {
         const std::string what = "grain " + std::to_string(G.id[i]);
         if (!(G.radius[i] > 0.0) || !(G.m[i] > 0.0) || !(G.inertia[i] > 0.0))
             throw InputError(what + ": radius, mass and inertia must be > 0 (got radius " +
@@ -47,11 +46,17 @@ void DemStepper::initialize() {
                              std::to_string(materials_.size()) + ")");
         if (!G.x[i].allFinite() || !G.v[i].allFinite()) throw InputError(what + ": position and velocity must be finite");
     }
+}
+
+void DemStepper::initialize() {
+    Grains& G = grains_;
+    const std::size_t n = G.size();
+    checkGrains(0);
     rMax_ = G.maxRadius();
     skin_ = params_.skin * rMax_;
-    const double query = rMax_ > 0.0 ? rMax_ : 1.0;
+    wallQuery_ = rMax_ > 0.0 ? rMax_ : 1.0;
     walls_.clear();
-    for (std::size_t w = 0; w < pendingWalls_.size(); ++w) walls_.emplace_back(pendingWalls_[w], query, pendingWhere_[w]);
+    for (std::size_t w = 0; w < pendingWalls_.size(); ++w) walls_.emplace_back(pendingWalls_[w], wallQuery_, pendingWhere_[w]);
     partForce_.assign(partNames_.size(), Vec3::Zero());
     partImpulse_.assign(partNames_.size(), Vec3::Zero());
     history_.reset(n);
@@ -59,8 +64,28 @@ void DemStepper::initialize() {
     wallHitForce_.assign(n * maxWallHits, Vec3::Zero());
     contactDuration_ = estimateContactDuration();
     xAtBuild_.clear();
+    admitted_ = n;
     ready_ = true;
     forcesValid_ = false;
+    rebuildNeighboursIfNeeded();
+}
+
+void DemStepper::admitNewGrains() {
+    if (!ready_) throw std::logic_error("DemStepper::admitNewGrains before initialize()");
+    Grains& G = grains_;
+    checkGrains(admitted_);
+    if (!walls_.empty() && G.maxRadius() > wallQuery_)
+        throw InputError("grain " + std::to_string(G.id.back()) + ": admitted grains may not exceed the radius the walls "
+                         "were binned for at initialize() (" + std::to_string(wallQuery_) + " m)");
+    rMax_ = std::max(rMax_, G.maxRadius());
+    skin_ = params_.skin * rMax_;
+    const std::size_t n = G.size();
+    history_.addRows(n);
+    wallHitPart_.resize(n * maxWallHits, -1);
+    wallHitForce_.resize(n * maxWallHits, Vec3::Zero());
+    admitted_ = n;
+    contactDuration_ = estimateContactDuration();
+    xAtBuild_.clear();  // forces a grid rebuild; new grains start with zero force
     rebuildNeighboursIfNeeded();
 }
 
@@ -88,6 +113,7 @@ double DemStepper::estimateContactDuration() const {
 
 int DemStepper::advance(double dt, int substeps) {
     if (!ready_) throw std::logic_error("DemStepper::advance before initialize()");
+    if (grains_.size() != admitted_) throw std::logic_error("DemStepper::advance: call admitNewGrains() after adding grains");
     if (!(dt > 0.0)) throw std::invalid_argument("DemStepper::advance: dt must be > 0");
     int n = substeps;
     if (n <= 0) {
@@ -190,10 +216,11 @@ bool DemStepper::contactPass(double h) {
             c.muR = P.rolling_friction;
             c.rEff = (ri * G.radius[j]) / (ri + G.radius[j]);
             c.iEff = (G.inertia[i] * G.inertia[j]) / (G.inertia[i] + G.inertia[j]);
+            c.zetaR = zt;
             const ContactKinematics k{-d / r, rsum - r, ri, G.radius[j], {G.v[i] - G.v[j], G.w[i], G.w[j]},
                                       {vNow_[i] - vNow_[j], wNow_[i], wNow_[j]}};
             const ContactResult res = evaluateContact(k, c, history_.previous(i, G.id[j]), h);
-            rowOk = history_.record(i, G.id[j], res.spring) && rowOk;
+            rowOk = history_.record(i, G.id[j], res.springs) && rowOk;
             f += res.force;
             tq += res.torque;
             ++grainContacts;
@@ -212,10 +239,11 @@ bool DemStepper::contactPass(double h) {
                 c.muR = P.wall.rolling_friction;
                 c.rEff = ri;
                 c.iEff = G.inertia[i];
+                c.zetaR = zw;
                 const ContactKinematics k{-hit.normal, overlap, ri, 0.0, {G.v[i], G.w[i], Vec3::Zero()},
                                           {vNow_[i], wNow_[i], Vec3::Zero()}};
                 const ContactResult res = evaluateContact(k, c, history_.previous(i, wallKey(part)), h);
-                rowOk = history_.record(i, wallKey(part), res.spring) && rowOk;
+                rowOk = history_.record(i, wallKey(part), res.springs) && rowOk;
                 f += res.force;
                 tq += res.torque;
                 if (wallHits == maxWallHits) {  // cannot throw inside the parallel loop

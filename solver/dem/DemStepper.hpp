@@ -44,6 +44,10 @@ public:
 
     // Checks the grains (radius, mass, material), builds walls and neighbour grid.
     void initialize();
+    // After initialize(): takes in grains appended to grains() since (an inflow, a pour).
+    // They start with no contact history; no grain may be larger than the largest at
+    // initialize() (the walls are binned for that radius).
+    void admitNewGrains();
 
     // Shortest undamped contact duration any contact can have (a bound over all pairs and
     // walls; the soft-constraint wall stiffness scales with the step and is always stable),
@@ -61,6 +65,7 @@ public:
     const ContactHistory& history() const { return history_; }
 
 private:
+    void checkGrains(std::size_t from) const;
     void rebuildNeighboursIfNeeded();
     void computeForces(double h);
     bool contactPass(double h);  // false if a history row overflowed
@@ -83,7 +88,8 @@ private:
     CellGrid grid_;
     std::vector<Vec3> xAtBuild_;
     std::vector<Vec3> vNow_, wNow_;  // velocities predicted at the force time (GrainContact.hpp)
-    double rMax_ = 0.0, skin_ = 0.0;
+    double rMax_ = 0.0, skin_ = 0.0, wallQuery_ = 0.0;
+    std::size_t admitted_ = 0;  // grains known to the history and wall-hit buffers
     ContactHistory history_;
 
     static constexpr int maxWallHits = 16;  // per grain per pass

@@ -16,6 +16,7 @@ struct ContactCoefficients {
     double ks, etas;     // tangential
     double mu, muR;      // Coulomb and rolling friction
     double rEff, iEff;   // rolling lever m, effective inertia kg m^2
+    double zetaR;        // rolling damping, fraction of critical
 };
 
 // Velocities of the pair at one instant (l at rest for a wall).
@@ -37,15 +38,21 @@ struct ContactKinematics {
     PairVelocities drift, now;
 };
 
-struct ContactResult {
-    Vec3 force;          // on k
-    Vec3 torque;         // on k
-    Vec3 spring;         // updated tangential spring, stored for k
-    double fn;           // normal force magnitude (> 0 repulsive)
+// What a contact remembers between steps (ContactHistory), for grain k.
+struct ContactSprings {
+    Vec3 tangential = Vec3::Zero();  // xi_t, m
+    Vec3 rolling = Vec3::Zero();     // elastic rolling torque M_k, N m
 };
 
-inline ContactResult evaluateContact(const ContactKinematics& c, const ContactCoefficients& k, const Vec3& spring,
-                                     double dt) {
+struct ContactResult {
+    Vec3 force;              // on k
+    Vec3 torque;             // on k
+    ContactSprings springs;  // updated, stored for k
+    double fn;               // normal force magnitude (> 0 repulsive)
+};
+
+inline ContactResult evaluateContact(const ContactKinematics& c, const ContactCoefficients& k,
+                                     const ContactSprings& springs, double dt) {
     // v_c = v_k - v_l + (R_k w_k + R_l w_l) x n  (PHYSICS.md 3)
     const auto contactVelocity = [&](const PairVelocities& u) {
         return Vec3(u.vRel + (c.rk * u.wk + c.rl * u.wl).cross(c.n));
@@ -54,10 +61,10 @@ inline ContactResult evaluateContact(const ContactKinematics& c, const ContactCo
     const double vn = vc.dot(c.n);
     const Vec3 vct = vc - vn * c.n, vctDrift = vcDrift - vcDrift.dot(c.n) * c.n;
     const double fn = normalForce(k.kn, k.etan, c.overlap, vn);
-    const TangentialState t = tangentialForce(spring, c.n, vctDrift, vct, dt, k.ks, k.etas, k.mu, fn);
-    const Vec3 torque =
-        c.rk * c.n.cross(t.force) + rollingTorque(c.now.wk - c.now.wl, k.muR, k.rEff, fn, k.iEff, dt);
-    return {-fn * c.n + t.force, torque, t.spring, fn};
+    const TangentialState t = tangentialForce(springs.tangential, c.n, vctDrift, vct, dt, k.ks, k.etas, k.mu, fn);
+    const RollingState r = rollingTorque(springs.rolling, c.drift.wk - c.drift.wl, c.now.wk - c.now.wl, dt, k.kn,
+                                         k.muR, k.rEff, fn, k.iEff, k.zetaR);
+    return {-fn * c.n + t.force, c.rk * c.n.cross(t.force) + r.torque, {t.spring, r.spring}, fn};
 }
 
 }  // namespace sabo::solver::dem

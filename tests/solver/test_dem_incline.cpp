@@ -102,9 +102,14 @@ TEST_CASE("a sphere stays put where tan(angle) < mu_r and rolls just above", "[d
     const InclineRun rest = runIncline(below, 0.5, muR), moving = runIncline(above, 0.5, muR);
     std::cout << "V3 rolling threshold mu_r 0.1: travel " << rest.travel << " m (speed " << rest.speed << " m/s) at "
               << below << " deg, " << moving.travel << " m at " << above << " deg\n";
-    // At rest the grain only creeps by the elastic deflection of the tangential spring and
-    // the rotation that the capped rolling torque lets through, both ~ m g sin a / K_s (3e-6 m).
-    CHECK(std::abs(rest.travel) < 1e-3 * radius * 2.0);
+    // At rest the grain only moves by the elastic deflection of the tangential spring,
+    // F / K_s, and the rotation of the rolling spring, R (F R) / k_r, F = m g sin a
+    // (RollingResistance.hpp: k_r = 2.25 K mu_r^2 R^2); we allow twice that (ringing).
+    const double aBelow = below * std::numbers::pi / 180.0, K = 1.0e4;
+    const double F = 2650.0 * 4.0 / 3.0 * std::numbers::pi * std::pow(radius, 3) * g * std::sin(aBelow);
+    const double elastic = F / (2.0 / 7.0 * K) + radius * F * radius / (2.25 * K * muR * muR * radius * radius);
+    std::cout << "  elastic deflection estimate " << elastic << " m\n";
+    CHECK(std::abs(rest.travel) < 2.0 * elastic);
     CHECK(rest.speed < 1e-4);
     const double aAbove = above * std::numbers::pi / 180.0;
     CHECK(moving.acceleration == Approx(5.0 / 7.0 * g * (std::sin(aAbove) - muR * std::cos(aAbove))).epsilon(0.02));
