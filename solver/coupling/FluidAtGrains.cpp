@@ -1,0 +1,69 @@
+#include "solver/coupling/FluidAtGrains.hpp"
+
+#include <algorithm>
+#include <numbers>
+
+#include <Eigen/Dense>
+
+#include "solver/dem/GrainLoop.hpp"
+
+namespace sabo::solver::coupling {
+
+void sampleFluidAtGrains(const Particles& fluid, const CellGrid& sphGrid, const dem::Grains& grains,
+                         const CellGrid& grainGrid, const Kernel& kernel, const std::vector<double>& muOfMaterial,
+                         const SamplingParams& params, FluidAtGrains& out) {
+    const std::size_t n = grains.size();
+    for (auto* f : {&out.shepard, &out.porosity, &out.rho, &out.mu, &out.pressure}) f->assign(n, 0.0);
+    out.velocity.assign(n, Vec3::Zero());
+    out.gradP.assign(n, Vec3::Zero());
+    const double support = kernel.support();
+    dem::forEachGrain(n, [&](std::size_t k) {
+        const Vec3& xk = grains.x[k];
+        double solid = 0.0;
+        grainGrid.forEachNear(grains.x, xk, support, [&](std::uint32_t l, const Vec3&, double r2) {
+            const double d = 2.0 * grains.radius[l];
+            solid += std::numbers::pi * d * d * d / 6.0 * kernel.W(std::sqrt(r2));
+        });
+        out.porosity[k] = std::clamp(1.0 - solid, params.porosity_min, 1.0);
+
+        double s = 0.0, rho = 0.0, mu = 0.0, p = 0.0;
+        Vec3 u = Vec3::Zero();
+        Eigen::Matrix4d A = Eigen::Matrix4d::Zero();  // linear fit: sum V W [1 dx][1 dx]^T
+        Eigen::Vector4d b = Eigen::Vector4d::Zero();
+        sphGrid.forEachNear(fluid.x, xk, support, [&](std::uint32_t a, const Vec3& d, double r2) {
+            const double vol = fluid.m[a] / fluid.rho[a], w = vol * kernel.W(std::sqrt(r2));
+            s += w;
+            rho += w * fluid.rho[a];
+            mu += w * muOfMaterial[fluid.material[a]];
+            p += w * fluid.p[a];
+            u += w * fluid.v[a];
+            const Eigen::Vector4d e(1.0, -d.x(), -d.y(), -d.z());  // [1, x_a - x_k]
+            A += w * e * e.transpose();
+            b += w * fluid.p[a] * e;
+        });
+        out.shepard[k] = s;
+        if (!(s > 0.0)) return;  // dry grain
+        out.rho[k] = rho / s;
+        out.mu[k] = mu / s;
+        out.pressure[k] = p / s;
+        out.velocity[k] = u / s;
+        if (params.pressure_gradient == PressureGradient::LinearFit) {
+            if (kernel.dim() == 2) A(2, 2) += 1.0;  // plane runs in x-z: the y slope is 0 by construction
+            const Eigen::FullPivLU<Eigen::Matrix4d> lu(A);
+            if (lu.rank() == 4) {
+                const Eigen::Vector4d c = lu.solve(b);
+                out.gradP[k] = Vec3(c(1), c(2), c(3));
+                return;
+            }
+            // Too few fluid neighbours to fit a plane: fall back to the plain form.
+        }
+        const double pk = out.pressure[k];
+        Vec3 g = Vec3::Zero();
+        sphGrid.forEachNear(fluid.x, xk, support, [&](std::uint32_t a, const Vec3& d, double r2) {
+            g += fluid.m[a] / fluid.rho[a] * (fluid.p[a] - pk) * kernel.gradW(d, std::sqrt(r2));
+        });
+        out.gradP[k] = g;
+    });
+}
+
+}  // namespace sabo::solver::coupling

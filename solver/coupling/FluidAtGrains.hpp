@@ -1,0 +1,45 @@
+#pragma once
+// The fluid as each DEM grain sees it (PHYSICS.md section 4), from the SPH particles a and
+// the other grains l within 2 h_c of grain k:
+//   Shepard sum        S_k = sum_a (m_a/rho_a) W_ka
+//   fluid velocity     u_k = sum_a (m_a/rho_a) v_a W_ka / S_k   (density, viscosity alike)
+//   porosity           eps_k = 1 - sum_l V_l W(x_k - x_l, h_c), clipped to [eps_min, 1]
+//   pressure gradient  PHYSICS.md form: sum_a (m_a/rho_a)(p_a - p~_k) grad_k W_ka, p~_k the
+//                      Shepard pressure; or (default, our addition) the kernel-weighted
+//                      least-squares linear fit of p around x_k (moving least squares, first
+//                      order), exact for any linear pressure field even where the kernel is cut
+//                      by a wall or the free surface -- a grain resting on the bottom of a
+//                      tank sees half a kernel, and the plain form then misses its buoyancy.
+// Gather-style over grains (each grain writes its own entries), deterministic.
+#include <vector>
+
+#include "solver/core/Kernel.hpp"
+#include "solver/core/Particles.hpp"
+#include "solver/dem/Grains.hpp"
+#include "solver/neighbors/CellGrid.hpp"
+
+namespace sabo::solver::coupling {
+
+enum class PressureGradient { ShepardDifference, LinearFit };
+
+struct FluidAtGrains {
+    std::vector<double> shepard;   // S_k (0: no fluid nearby)
+    std::vector<double> porosity;  // eps_k
+    std::vector<double> rho, mu;   // fluid density kg/m^3 and viscosity Pa s at the grain
+    std::vector<double> pressure;  // Pa
+    std::vector<Vec3> velocity;    // u_k, m/s
+    std::vector<Vec3> gradP;       // Pa/m
+};
+
+struct SamplingParams {
+    double porosity_min = 0.2;  // lower clip of eps, (0, 1)
+    PressureGradient pressure_gradient = PressureGradient::LinearFit;
+};
+
+// sphGrid: built on fluid.x with cell >= kernel.support(); grainGrid: on grains.x, likewise.
+// muOfMaterial: dynamic viscosity of each SPH material index, Pa s.
+void sampleFluidAtGrains(const Particles& fluid, const CellGrid& sphGrid, const dem::Grains& grains,
+                         const CellGrid& grainGrid, const Kernel& kernel, const std::vector<double>& muOfMaterial,
+                         const SamplingParams& params, FluidAtGrains& out);
+
+}  // namespace sabo::solver::coupling
