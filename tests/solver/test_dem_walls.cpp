@@ -1,0 +1,120 @@
+// DEM grains against rigid FEM triangles (PHYSICS.md section 5): edge and vertex contacts,
+// the per-part reaction force, and thread-count independence of the DEM step.
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <iostream>
+#include <omp.h>
+
+#include "DemTestSupport.hpp"
+#include "solver/dem/GrainFill.hpp"
+#include "solver/dem/GrainLoop.hpp"
+
+using namespace sabo::solver;
+using namespace sabo::solver::dem;
+
+namespace {
+
+DemParams elasticWallParams() {
+    DemParams p;
+    p.gravity = Vec3::Zero();
+    p.wall.stiffness = 1.0e6;  // peak overlap 0.5 % of R: the normal hardly turns during contact
+    p.wall.damping = 0.0;
+    p.wall.friction = 0.0;
+    p.step_fraction = 0.01;
+    return p;
+}
+
+}  // namespace
+
+TEST_CASE("a grain bounces elastically off a plate's edge and corner along the contact normal", "[dem]") {
+    // A 0.1 m square plate (two triangles) at z = 0. The grain falls past the edge x = 0.05
+    // (offset 0.5 R outwards), or past the corner (0.05, 0.05), so the closest feature is the
+    // edge or the vertex: the impulse points from that feature to the centre at impact. A
+    // soft contact lets the sphere roll round the edge a little while it is pressed in, so
+    // the rebound matches the rigid reflection only as the stiffness grows (4 % of v0 off at
+    // 1e4 N/m, our measurement); we assert 2 % at 1e6 N/m.
+    const double r = 0.01, v0 = 0.5;
+    for (const bool corner : {false, true}) {
+        DemStepper dem(elasticWallParams(), {GrainMaterial{}});
+        const Vec3 start(0.05 + 0.5 * r, corner ? 0.05 + 0.5 * r : 0.0, 0.02);
+        dem.grains().add(start, Vec3(0, 0, -v0), r, 2650.0, 0);
+        dem.addWalls(sabo::test::floorSurface(0.05, 1, "plate"));
+        dem.initialize();
+        Grains& G = dem.grains();
+        bool touched = false;
+        for (int s = 0; s < 200000 && !(touched && G.wallContacts[0] == 0); ++s) {
+            dem.advance(dem.criticalStep(), 1);
+            touched = touched || G.wallContacts[0] > 0;
+        }
+        REQUIRE(touched);
+        // Impact normal: from the edge/vertex to the centre when the sphere first touches it.
+        const Vec3 feature(0.05, corner ? 0.05 : start.y(), 0.0);
+        const Vec3 offset = start - feature;
+        const double lateral = corner ? std::hypot(offset.x(), offset.y()) : offset.x();
+        const double zTouch = std::sqrt(r * r - lateral * lateral);
+        const Vec3 n = Vec3(offset.x(), corner ? offset.y() : 0.0, zTouch).normalized();
+        const Vec3 vIn(0, 0, -v0), vOut = vIn - 2.0 * vIn.dot(n) * n;  // elastic reflection
+        std::cout << "DEM " << (corner ? "corner" : "edge") << " bounce: v = " << G.v[0].transpose()
+                  << " (reflection " << vOut.transpose() << "), |v|/v0 = " << G.v[0].norm() / v0 << "\n";
+        CHECK(G.v[0].norm() == Approx(v0).epsilon(1e-3));
+        CHECK((G.v[0] - vOut).norm() < 0.02 * v0);
+    }
+}
+
+TEST_CASE("the floor carries the weight of a resting pile as its part force", "[dem]") {
+    DemParams p;
+    p.normk = -5.0e3;
+    p.wall.stiffness = 5.0e3;
+    p.wall.damping = 0.7;
+    DemStepper dem(p, {GrainMaterial{}});
+    const double s = 0.0125;
+    fillLattice(dem.grains(), {.lo = Vec3(0, 0, 0), .hi = Vec3(4 * s, 4 * s, 3 * s), .spacing = s, .radiusMin = 0.0045,
+                               .radiusMax = 0.0055, .density = 2650.0, .jitter = 0.0005, .seed = 2});
+    const int box = dem.addWalls(openBox(Vec3(0, 0, 0), Vec3(4 * s, 4 * s, 0.2), 3), "box");
+    dem.initialize();
+    dem.advance(1.0);
+    double weight = 0.0;
+    for (double m : dem.grains().m) weight += m * 9.81;
+    Vec3 total = Vec3::Zero();
+    for (const Vec3& f : dem.partForces()) total += f;
+    const Vec3 floor = dem.partForces()[box];  // "floor" is the box's first part
+    std::cout << "DEM pile of " << dem.grains().size() << " grains: floor force " << floor.transpose()
+              << " N, all parts " << total.transpose() << " N, weight " << weight << " N\n";
+    CHECK(dem.partNames()[box] == "floor");
+    CHECK(total.z() == Approx(-weight).epsilon(1e-3));
+    CHECK(std::abs(total.x()) < 1e-3 * weight);
+    CHECK(floor.z() < -0.5 * weight);  // the side walls carry the rest through friction
+}
+
+TEST_CASE("a DEM run is bit-identical for one and two threads", "[dem]") {
+    auto run = [](int threads) {
+        omp_set_num_threads(threads);
+        DemParams p;
+        p.normk = -2.0e4;
+        p.wall.stiffness = 2.0e4;
+        DemStepper dem(p, {GrainMaterial{}});
+        const double s = 0.0105;
+        fillLattice(dem.grains(), {.lo = Vec3(0, 0, 0.001), .hi = Vec3(10 * s, 10 * s, 12 * s), .spacing = s,
+                                   .radiusMin = 0.0045, .radiusMax = 0.005, .density = 2650.0, .jitter = 0.0001,
+                                   .seed = 9});
+        dem.addWalls(openBox(Vec3(0, 0, 0), Vec3(20 * s, 10 * s, 0.3), 3));
+        dem.initialize();
+        REQUIRE(dem.grains().size() >= std::size_t(minParallelGrains));
+        dem.advance(0.1);
+        return dem;
+    };
+    const int saved = omp_get_max_threads();
+    const DemStepper a = run(1), b = run(2);
+    omp_set_num_threads(saved);
+    int contacts = 0;
+    bool same = true;
+    for (std::size_t i = 0; i < a.grains().size(); ++i) {
+        same = same && a.grains().x[i] == b.grains().x[i] && a.grains().w[i] == b.grains().w[i];
+        contacts += a.grains().contacts[i];
+    }
+    std::cout << "DEM determinism: " << a.grains().size() << " grains, " << contacts / 2 << " contacts after "
+              << a.substepCount() << " sub-steps\n";
+    CHECK(contacts > 100);
+    CHECK(same);
+    CHECK(a.partForces() == b.partForces());
+}
