@@ -110,6 +110,9 @@ int simulate(const CaseFile& cf, const SimulateOptions& o) {
     for (const auto& m : sc.materials) materialNames.push_back(m.name);
     const std::size_t parts = solver.partNames().size();
 
+    if (!o.resume && fs::exists(resumeFrom))
+        spdlog::warn("simulate: starting afresh; the interrupted run in {} is discarded (--resume continues it)",
+                     resumeFrom.parent_path().string());
     StagedOutput staged(o.outDir, {"simulate"}, o.resume ? StagedOutput::Start::Continue : StagedOutput::Start::Fresh);
     const fs::path dir = staged.partial("simulate");
     io::SnapshotSeries series(dir, sc.config.dim, materialNames);
