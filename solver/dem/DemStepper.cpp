@@ -67,7 +67,7 @@ void DemStepper::initialize() {
     admitted_ = n;
     ready_ = true;
     forcesValid_ = false;
-    rebuildNeighboursIfNeeded();
+    rebuildNeighboursIfNeeded(std::numeric_limits<double>::infinity());
 }
 
 void DemStepper::admitNewGrains() {
@@ -86,7 +86,7 @@ void DemStepper::admitNewGrains() {
     admitted_ = n;
     contactDuration_ = estimateContactDuration();
     xAtBuild_.clear();  // forces a grid rebuild; new grains start with zero force
-    rebuildNeighboursIfNeeded();
+    rebuildNeighboursIfNeeded(std::numeric_limits<double>::infinity());
 }
 
 double DemStepper::estimateContactDuration() const {
@@ -121,17 +121,19 @@ int DemStepper::advance(double dt, int substeps) {
         n = std::isfinite(c) ? std::max(1, static_cast<int>(std::ceil(dt / c * (1.0 - 1e-12)))) : 1;
     }
     const double h = dt / n;
-    std::fill(partImpulse_.begin(), partImpulse_.end(), Vec3::Zero());
-    if (!forcesValid_) computeForces(h);
+    if (!forcesValid_) {  // first pass: no old rate to predict the velocities with
+        vNow_ = grains_.v;
+        wNow_ = grains_.w;
+        computeForces(h);
+    }
     std::fill(partImpulse_.begin(), partImpulse_.end(), Vec3::Zero());
     for (int s = 0; s < n; ++s) {
-        kick(0.5 * h);
-        drift(h);
-        rebuildNeighboursIfNeeded();
+        const double moved2 = kickDrift(s == 0 ? 0.5 * h : h, h);
+        rebuildNeighboursIfNeeded(moved2);
         computeForces(h);
-        kick(0.5 * h);
         ++substeps_;
     }
+    kick(0.5 * h);  // close the last step: velocities are synchronous with positions between advances
     time_ += dt;
     for (std::size_t p = 0; p < partForce_.size(); ++p) partForce_[p] = partImpulse_[p] / dt;
     return n;
@@ -146,20 +148,59 @@ void DemStepper::kick(double h) {
     });
 }
 
-void DemStepper::drift(double h) {
+// The closing half-kick of one leapfrog step and the opening one of the next are a single
+// kick; it is fused with the drift, the velocity prediction of GrainContact.hpp and the
+// largest displacement since the last neighbour build into one pass, because each parallel
+// region costs a barrier (they dominated the step on a loaded 2-core machine).
+double DemStepper::kickDrift(double kickH, double h) {
     Grains& G = grains_;
-    forEachGrain(G.size(), [&](std::size_t i) { G.x[i] += h * G.v[i]; });
+    const Vec3 g = params_.gravity;
+    const auto n = static_cast<std::int64_t>(G.size());
+    vNow_.resize(G.size());
+    wNow_.resize(G.size());
+    const bool tracked = xAtBuild_.size() == G.size();
+    double moved2 = tracked ? 0.0 : std::numeric_limits<double>::infinity();
+#pragma omp parallel for schedule(static) reduction(max : moved2) if (n >= minParallelGrains)
+    for (std::int64_t i = 0; i < n; ++i) {
+        const Vec3 a = (G.f[i] + G.fExt[i]) / G.m[i] + g, alpha = G.torque[i] / G.inertia[i];
+        G.v[i] += kickH * a;
+        G.w[i] += kickH * alpha;
+        G.x[i] += h * G.v[i];
+        vNow_[i] = G.v[i] + 0.5 * h * a;
+        wNow_[i] = G.w[i] + 0.5 * h * alpha;
+        if (tracked) moved2 = std::max(moved2, (G.x[i] - xAtBuild_[i]).squaredNorm());
+    }
+    return moved2;
 }
 
-void DemStepper::rebuildNeighboursIfNeeded() {
+void DemStepper::rebuildNeighboursIfNeeded(double moved2) {
     Grains& G = grains_;
-    bool rebuild = xAtBuild_.size() != G.size();
-    if (!rebuild) {
-        const double limit2 = 0.25 * skin_ * skin_;
-        for (std::size_t i = 0; i < G.size() && !rebuild; ++i) rebuild = (G.x[i] - xAtBuild_[i]).squaredNorm() > limit2;
-    }
+    const bool rebuild = xAtBuild_.size() != G.size() || moved2 > 0.25 * skin_ * skin_;
     if (!rebuild || G.size() == 0) return;
     grid_.build(G.x, 2.0 * rMax_ + skin_);
+    // Verlet lists: every j within R_i + R_j + skin now stays a candidate until some grain has
+    // moved skin/2, so the force pass tests ~6 candidates per grain instead of the ~35 in
+    // the 27 cells (2x faster in bench_dem, 1 thread). Filled in grid order: deterministic.
+    const std::size_t n = G.size();
+    neighbourStart_.assign(n + 1, 0);
+    auto visit = [&](std::size_t i, auto&& take) {
+        const double ri = G.radius[i];
+        grid_.forEachNear(G.x, G.x[i], ri + rMax_ + skin_, [&](std::uint32_t j, const Vec3&, double r2) {
+            const double reach = ri + G.radius[j] + skin_;
+            if (j != i && r2 < reach * reach) take(j);
+        });
+    };
+    forEachGrain(n, [&](std::size_t i) {
+        std::uint32_t c = 0;
+        visit(i, [&](std::uint32_t) { ++c; });
+        neighbourStart_[i + 1] = c;
+    });
+    for (std::size_t i = 0; i < n; ++i) neighbourStart_[i + 1] += neighbourStart_[i];
+    neighbours_.resize(neighbourStart_[n]);
+    forEachGrain(n, [&](std::size_t i) {
+        std::uint32_t k = neighbourStart_[i];
+        visit(i, [&](std::uint32_t j) { neighbours_[k++] = j; });
+    });
     xAtBuild_ = G.x;
     ++rebuilds_;
 }
@@ -173,15 +214,7 @@ double DemStepper::wallStiffness(std::size_t wall, int triangle, std::size_t i, 
 }
 
 void DemStepper::computeForces(double h) {
-    Grains& G = grains_;
-    vNow_.resize(G.size());
-    wNow_.resize(G.size());
-    const Vec3 g = params_.gravity;
-    const double half = forcesValid_ ? 0.5 * h : 0.0;  // no old rate before the first pass
-    forEachGrain(G.size(), [&](std::size_t i) {
-        vNow_[i] = G.v[i] + half * ((G.f[i] + G.fExt[i]) / G.m[i] + g);
-        wNow_[i] = G.w[i] + half * (G.torque[i] / G.inertia[i]);
-    });
+    const Grains& G = grains_;
     while (!contactPass(h)) history_.grow();
     history_.commit();
     // Reaction on the structures, summed in grain order (deterministic).
@@ -202,9 +235,11 @@ bool DemStepper::contactPass(double h) {
         int grainContacts = 0, wallHits = 0;
         bool rowOk = true;
         const double ri = G.radius[i], ki = bulk_[G.material[i]];
-        grid_.forEachNear(G.x, G.x[i], ri + rMax_, [&](std::uint32_t j, const Vec3& d, double r2) {
-            const double rsum = ri + G.radius[j];
-            if (j == i || !(r2 < rsum * rsum) || r2 == 0.0) return;
+        for (std::uint32_t q = neighbourStart_[i]; q < neighbourStart_[i + 1]; ++q) {
+            const std::uint32_t j = neighbours_[q];
+            const Vec3 d = G.x[i] - G.x[j];
+            const double r2 = d.squaredNorm(), rsum = ri + G.radius[j];
+            if (!(r2 < rsum * rsum) || r2 == 0.0) continue;
             const double r = std::sqrt(r2);
             const double mEff = effectiveMass(G.m[i], G.m[j]);
             ContactCoefficients c;
@@ -224,7 +259,7 @@ bool DemStepper::contactPass(double h) {
             f += res.force;
             tq += res.torque;
             ++grainContacts;
-        });
+        }
         for (std::size_t w = 0; w < walls_.size(); ++w) {
             walls_[w].forEachPartHit(G.x[i], ri, [&](const SurfaceHit& hit) {
                 const double overlap = ri - hit.distance;

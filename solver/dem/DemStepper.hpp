@@ -10,8 +10,8 @@
 //   dem.advance(dtSph);                 // as many sub-steps as t_c demands
 //   dem.advance(dtSph, 10);             // or a fixed count
 //
-// Grain-grain and grain-wall pairs are found by a cell grid with a skin (rebuilt when a
-// grain has moved half the skin); the contact laws live in GrainContact.hpp. The force pass is
+// Grain-grain pairs come from Verlet lists with a skin, built on a cell grid and rebuilt
+// when a grain has moved half the skin; walls from the binned RigidSurface; the contact laws live in GrainContact.hpp. The force pass is
 // gather-style (each grain sums its own contacts in the grid's stable order, and keeps its
 // own copy of every tangential spring), so results are bit-identical for any thread count.
 // External forces (drag, buoyancy) go into grains().fExt before advance().
@@ -66,11 +66,11 @@ public:
 
 private:
     void checkGrains(std::size_t from) const;
-    void rebuildNeighboursIfNeeded();
+    void rebuildNeighboursIfNeeded(double moved2);  // moved2: largest squared displacement since the build
     void computeForces(double h);
     bool contactPass(double h);  // false if a history row overflowed
     void kick(double h);
-    void drift(double h);
+    double kickDrift(double kickH, double h);  // returns the largest squared move since the build
     double wallStiffness(std::size_t wall, int triangle, std::size_t i, double h) const;
     double estimateContactDuration() const;
 
@@ -86,6 +86,7 @@ private:
     std::vector<Vec3> partForce_, partImpulse_;
 
     CellGrid grid_;
+    std::vector<std::uint32_t> neighbourStart_, neighbours_;  // Verlet lists (CSR), rebuilt with the grid
     std::vector<Vec3> xAtBuild_;
     std::vector<Vec3> vNow_, wNow_;  // velocities predicted at the force time (GrainContact.hpp)
     double rMax_ = 0.0, skin_ = 0.0, wallQuery_ = 0.0;
