@@ -231,6 +231,7 @@ void Solver::updatePressure() {
 void Solver::updateKinematics(double dt) {
     Particles& P = particles_;
     const double R = kernel_.support(), R2 = R * R, h = kernel_.h(), delta = config_.delta_sph;
+    const bool noSlip = config_.contact.no_slip;
     forEachParticle(P.size(), [&](std::size_t i) {
         Mat3 L = Mat3::Zero();
         double drho = 0.0;
@@ -247,7 +248,7 @@ void Solver::updateKinematics(double dt) {
                     if (!(ri2 < R2)) continue;
                     const Vec3 gW = kernel_.gradW(xi, std::sqrt(ri2));
                     const Vec3 vij = P.v[i] - mirror_wall::reflect(P.v[j], planes, masks[k]);
-                    L -= velocity_gradient::pair(P.m[j], P.rho[j], vij, gW);
+                    L -= velocity_gradient::pair(P.m[j], P.rho[j], noSlip ? Vec3(P.v[i] + P.v[j]) : vij, gW);
                     drho += continuity::pair(P.m[j], vij, gW);
                 }
             }
@@ -281,6 +282,7 @@ void Solver::computeRates() {
     const double R = kernel_.support(), R2 = R * R, h = kernel_.h();
     const Vec3 g = gravity::acceleration(config_.gravity);
     const double alpha = config_.av_alpha, beta = config_.av_beta;
+    const bool noSlip = config_.contact.no_slip;
     forEachParticle(P.size(), [&](std::size_t i) {
         Vec3 acc = Vec3::Zero();
         std::int64_t pairs = 0;
@@ -300,7 +302,7 @@ void Solver::computeRates() {
                 const double pj = std::max(P.p[j] + P.rho[j] * g.dot(shift), mj.p_cut);
                 const double cj = soundSpeed_[j], rhoj = P.rho[j] + (pj - P.p[j]) / (cj * cj);
                 const Vec3 gW = kernel_.gradW(xi, std::sqrt(ri2));
-                const Vec3 vij = P.v[i] - mirror_wall::reflect(P.v[j], planes, masks[k]);
+                const Vec3 vij = noSlip ? Vec3(P.v[i] + P.v[j]) : Vec3(P.v[i] - mirror_wall::reflect(P.v[j], planes, masks[k]));
                 const double pi = artificial_viscosity::pi(vij, xi, ri2, h, soundSpeed_[i], cj, P.rho[i], rhoj, alpha, beta);
                 const Vec3 a = momentum::pair(P.m[j], pOverRho2_[i], pj / (rhoj * rhoj), sOverRho2_[i],
                                               mirror_wall::reflect(sOverRho2_[j], planes, masks[k]), pi, gW);

@@ -15,6 +15,10 @@ struct ContactParams {
     double sofscl = 0.1;         // soft-constraint scale: K >= SOFSCL m / dt^2, [0, 1]
     double friction = 0.0;       // Coulomb coefficient mu (SPH-terrain 0 in the paper), [0, 2]
     double damping_ratio = 0.2;  // eta_c as a fraction of critical damping 2 sqrt(m K), [0, 1]
+    // Mirror images behind walls carry -v in the viscous terms (artificial viscosity and
+    // the velocity gradient) instead of the reflected v: a no-slip wall (Adami et al. 2012,
+    // section 2.3, wall velocity 0). The continuity term always uses the reflection.
+    bool no_slip = false;
 };
 
 struct SolverConfig {

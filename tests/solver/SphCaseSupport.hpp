@@ -1,6 +1,7 @@
 #pragma once
 // Shared pieces of the SPH validation tests: conservation sums, reference CSV reader and
 // a 2D dam-break setup (column a x n2 a against the left wall of an open box).
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -59,12 +60,13 @@ struct DamBreak2D {
     double a, L0, c0;
     solver::Solver solver;
 
-    static solver::SolverConfig config(double L0) {
+    static solver::SolverConfig config(double L0, bool noSlip, double alpha) {
         solver::SolverConfig c;
         c.dim = 2;
         c.particle_spacing = L0;
         c.h_over_L0 = 1.3;
-        c.av_alpha = 0.02;
+        c.av_alpha = alpha;
+        c.contact.no_slip = noSlip;
         return c;
     }
     static solver::MaterialParams water(double c0) {
@@ -73,9 +75,10 @@ struct DamBreak2D {
         return m;
     }
     // c0Factor: sound speed as a multiple of the velocity scale sqrt(2 g H).
-    DamBreak2D(double a_, double n2, double length, int cellsAcross, double c0Factor)
+    DamBreak2D(double a_, double n2, double length, int cellsAcross, double c0Factor, bool noSlip = true,
+               double alpha = 0.02)
         : a(a_), L0(a_ / cellsAcross), c0(c0Factor * std::sqrt(2.0 * 9.81 * n2 * a_)),
-          solver(config(a_ / cellsAcross), {water(c0Factor * std::sqrt(2.0 * 9.81 * n2 * a_))}) {
+          solver(config(a_ / cellsAcross, noSlip, alpha), {water(c0Factor * std::sqrt(2.0 * 9.81 * n2 * a_))}) {
         solver::fillBox(solver.particles(), {0, 0, 0}, {a, 0, n2 * a}, L0, 2, 0, solver.materials()[0]);
         solver::setHydrostatic(solver.particles(), 0, solver.materials()[0], n2 * a, 9.81);
         solver.addWalls(solver::openBox({0, -L0, 0}, {length, L0, 2.0 * n2 * a}, 2), "tank");
@@ -89,5 +92,51 @@ struct DamBreak2D {
     }
     double timeScale() const { return std::sqrt(2.0 * 9.81 / a); }  // T = t * timeScale
 };
+
+// 3D dam break: column a (x) by width (y) by n2*a (z) against the x- wall of an open tank
+// [0, length] x [0, width]; all walls share the slip setting.
+struct DamBreak3D {
+    double a, L0;
+    solver::Solver solver;
+
+    static solver::SolverConfig config(double L0, bool noSlip, double alpha) {
+        solver::SolverConfig c = DamBreak2D::config(L0, noSlip, alpha);
+        c.dim = 3;
+        return c;
+    }
+    DamBreak3D(double a_, double n2, double length, double width, int cellsAcross, double c0Factor, bool noSlip,
+               double alpha)
+        : a(a_), L0(a_ / cellsAcross),
+          solver(config(a_ / cellsAcross, noSlip, alpha), {DamBreak2D::water(c0Factor * std::sqrt(2.0 * 9.81 * n2 * a_))}) {
+        solver::fillBox(solver.particles(), {0, 0, 0}, {a, width, n2 * a}, L0, 3, 0, solver.materials()[0]);
+        solver::setHydrostatic(solver.particles(), 0, solver.materials()[0], n2 * a, 9.81);
+        solver.addWalls(solver::openBox({0, 0, 0}, {length, width, 2.0 * n2 * a}, 3), "tank");
+        solver.initialize();
+    }
+    double front() const {
+        double xmax = 0;
+        for (const Vec3& x : solver.particles().x) xmax = std::max(xmax, x.x());
+        return (xmax + 0.5 * L0) / a;
+    }
+    double timeScale() const { return std::sqrt(2.0 * 9.81 / a); }
+};
+
+// RMS of the relative front error (Z_run - Z_exp)/Z_exp over the reference points with
+// T <= tMax; the run's front is interpolated linearly between its steps.
+inline double frontRmsError(const std::vector<double>& T, const std::vector<double>& Z, const Curve& ref, double tMax) {
+    double sum = 0;
+    int n = 0;
+    for (std::size_t k = 0; k < ref.T.size(); ++k) {
+        if (ref.T[k] > tMax) continue;
+        const auto it = std::lower_bound(T.begin(), T.end(), ref.T[k]);
+        if (it == T.end()) throw std::runtime_error("frontRmsError: the run ended before T = " + std::to_string(ref.T[k]));
+        const std::size_t j = std::size_t(it - T.begin());
+        const double z = j == 0 ? Z[0] : Z[j - 1] + (ref.T[k] - T[j - 1]) / (T[j] - T[j - 1]) * (Z[j] - Z[j - 1]);
+        const double e = (z - ref.Z[k]) / ref.Z[k];
+        sum += e * e;
+        ++n;
+    }
+    return std::sqrt(sum / n);
+}
 
 }  // namespace sabo::test
