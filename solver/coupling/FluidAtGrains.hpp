@@ -36,6 +36,15 @@ struct SamplingParams {
     PressureGradient pressure_gradient = PressureGradient::LinearFit;
 };
 
+// Porosity a lone grain of diameter d computes for itself: the sum over l includes l = k,
+// so eps = 1 - (pi d^3 / 6) W(0) = 1 - d^3 / (6 h_c^3) (3D cubic spline). With h_c near d it
+// is far below 1 -- 0.79 for V6 (d 2.7 mm, h 2.5 mm) and negative, clipped to eps_min, for
+// V5 (d 4 mm, h 2.1 mm) -- which puts lone grains in the Ergun regime. A case should pick
+// h_c >= 1.5 d or so (eps >= 0.95); validation can call this to check.
+inline double lonePorosity(const Kernel& kernel, double diameter) {
+    return 1.0 - 3.141592653589793 * diameter * diameter * diameter / 6.0 * kernel.W(0.0);
+}
+
 // sphGrid: built on fluid.x with cell >= kernel.support(); grainGrid: on grains.x, likewise.
 // muOfMaterial: dynamic viscosity of each SPH material index, Pa s.
 void sampleFluidAtGrains(const Particles& fluid, const CellGrid& sphGrid, const dem::Grains& grains,

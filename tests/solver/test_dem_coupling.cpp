@@ -107,6 +107,7 @@ TEST_CASE("a grain settles at the Stokes velocity in a viscous fluid", "[dem][V4
     double eps = 0.0;
     // Particle relaxation time rho_s d^2 / (18 mu) = 0.15 ms: 3 ms is 20 of them.
     const double v = settle(d, rs, rf, mu, 1.0, 0.004, 2e-5, 150, &eps);
+    CHECK(eps == Approx(lonePorosity(Kernel(KernelType::CubicSpline, 3, 0.004), d)).epsilon(1e-12));
     const double stokes = (rs - rf) * g * d * d / (18.0 * mu);
     const double law = terminalVelocity({eps, d, 1.0, rf, mu}, rs);
     std::cout << "V4 Stokes settling: v = " << v << " m/s, Stokes " << stokes << " (error "
