@@ -26,6 +26,7 @@ std::string typeName(ParamType t) {
         case ParamType::Path: return "path";
         case ParamType::Crs: return "CRS";
         case ParamType::Choice: return "choice";
+        case ParamType::StringList: return "array of strings";
     }
     return "?";
 }
@@ -244,6 +245,17 @@ CaseFile CaseFile::load(const std::filesystem::path& file, const std::vector<Par
                 value = v;
                 break;
             }
+            case ParamType::StringList: {
+                const toml::array* arr = node->as_array();
+                if (!arr) throw bad("expected an array of strings");
+                std::vector<std::string> v;
+                for (const auto& e : *arr) {
+                    if (!e.is_string()) throw bad("expected an array of strings");
+                    v.push_back(e.as_string()->get());
+                }
+                value = v;
+                break;
+            }
             case ParamType::String:
             case ParamType::Path:
             case ParamType::Crs:
@@ -321,6 +333,13 @@ long long CaseFile::integer(const std::string& key) const {
 bool CaseFile::boolean(const std::string& key) const { return std::get<bool>(value(key, ParamType::Boolean)); }
 std::vector<double> CaseFile::numbers(const std::string& key) const {
     return std::get<std::vector<double>>(value(key, ParamType::NumberList));
+}
+std::vector<std::string> CaseFile::strings(const std::string& key) const {
+    auto s = schema_.find(specKey(key));
+    if (s == schema_.end() || s->second.type != ParamType::StringList)
+        throw std::logic_error("case parameter '" + key + "' is not declared as " + typeName(ParamType::StringList));
+    auto v = values_.find(key);
+    return v == values_.end() ? std::vector<std::string>() : std::get<std::vector<std::string>>(v->second);
 }
 std::string CaseFile::string(const std::string& key) const {
     auto s = schema_.find(specKey(key));

@@ -21,7 +21,7 @@
 
 namespace sabo {
 
-enum class ParamType { Number, Integer, String, Boolean, NumberList, Path, Crs, Choice };
+enum class ParamType { Number, Integer, String, Boolean, NumberList, Path, Crs, Choice, StringList };
 
 using ParamDefault = std::variant<std::monostate, double, long long, bool, std::string, std::vector<double>>;
 
@@ -58,6 +58,7 @@ public:
     bool boolean(const std::string& key) const;
     std::string string(const std::string& key) const;     // String, Choice and Crs
     std::vector<double> numbers(const std::string& key) const;
+    std::vector<std::string> strings(const std::string& key) const;  // StringList; empty when unset
     std::filesystem::path path(const std::string& key) const;  // resolved against the file's folder
     std::optional<double> optionalNumber(const std::string& key) const;
 
@@ -72,7 +73,7 @@ public:
     std::string where(const std::string& key) const;
 
 private:
-    using Value = std::variant<double, long long, bool, std::string, std::vector<double>>;
+    using Value = std::variant<double, long long, bool, std::string, std::vector<double>, std::vector<std::string>>;
     const Value& value(const std::string& key, ParamType expected) const;
 
     std::filesystem::path file_;

@@ -23,6 +23,7 @@
 #include "pipeline/OutputDir.hpp"
 #include "pipeline/SimulateProgress.hpp"
 #include "pipeline/SimulateSetup.hpp"
+#include "pipeline/TerrainSimulate.hpp"
 #include "solver/io/Checkpoint.hpp"
 #include "solver/io/Probes.hpp"
 #include "solver/io/Snapshot.hpp"
@@ -95,11 +96,12 @@ double totalMass(const solver::Particles& p) {
 
 int simulate(const CaseFile& cf, const SimulateOptions& o) {
     // 1. The case, checked before anything is written.
-    const SimulationCase sc = readSimulationCase(cf);
+    const SimulationCase sc = readSimulationCase(cf, {o.outDir, o.scenario});
+    const std::string stage = simulateStageName(o.scenario);
     const int threads = o.threads > 0 ? o.threads : sc.threads;
     if (threads > 0) omp_set_num_threads(threads);
     const fs::path checkpointName = "checkpoint.h5";
-    const fs::path resumeFrom = o.outDir / "simulate.partial" / checkpointName;
+    const fs::path resumeFrom = o.outDir / (stage + ".partial") / checkpointName;
     if (o.resume && !fs::exists(resumeFrom))
         throw InputError(fmt::format("--resume: nothing to resume: {} does not exist (run without --resume to start)",
                                      resumeFrom.string()));
@@ -113,12 +115,23 @@ int simulate(const CaseFile& cf, const SimulateOptions& o) {
     if (!o.resume && fs::exists(resumeFrom))
         spdlog::warn("simulate: starting afresh; the interrupted run in {} is discarded (--resume continues it)",
                      resumeFrom.parent_path().string());
-    StagedOutput staged(o.outDir, {"simulate"}, o.resume ? StagedOutput::Start::Continue : StagedOutput::Start::Fresh);
-    const fs::path dir = staged.partial("simulate");
+    StagedOutput staged(o.outDir, {stage}, o.resume ? StagedOutput::Start::Continue : StagedOutput::Start::Fresh);
+    const fs::path dir = staged.partial(stage);
     io::SnapshotSeries series(dir, sc.config.dim, materialNames);
     std::vector<solver::TriangleSurface> walls;
     for (const auto& r : sc.rigids) walls.push_back(r.surface);
     io::writeWalls(dir, walls);
+    if (sc.terrain) {
+        std::size_t grains = 0;
+        for (const auto& g : sc.terrain->sediments) grains += g.centres.size();
+        if (!o.resume) writeGrains(dir, *sc.terrain);
+        spdlog::info("simulate: local coordinates x = x_crs - ({:.3f}, {:.3f}) in {}; walls: {}", sc.terrain->originX,
+                     sc.terrain->originY, sc.terrain->crsName, fmt::join(solver.partNames(), ", "));
+        if (grains)
+            spdlog::warn("simulate: {} DEM grains seeded in the sediment zones are written to grains.h5/grains.xdmf "
+                         "for inspection but NOT simulated: the SPH-DEM coupling is not in this run yet",
+                         grains);
+    }
     Schedule outputs{sc.outputInterval}, probeRows{sc.probeInterval}, checkpoints{sc.checkpointInterval};
     std::vector<Vec3> impulse(parts, Vec3::Zero());  // on each part since the last probe row, N s
     double probeSince = 0.0;
@@ -259,11 +272,25 @@ int simulate(const CaseFile& cf, const SimulateOptions& o) {
         {"mass_change_relative", mass0 > 0 ? (massEnd - mass0) / mass0 : 0.0},
         {"parts", solver.partNames()},
     };
+    if (sc.terrain) {
+        std::size_t grains = 0;
+        for (const auto& g : sc.terrain->sediments) grains += g.centres.size();
+        summary["scenario"] = o.scenario;
+        summary["removed_structures"] = sc.terrain->removedStructures;
+        summary["local_origin"] = {{"x_m", sc.terrain->originX},
+                                   {"y_m", sc.terrain->originY},
+                                   {"crs", sc.terrain->crsName},
+                                   {"meaning", "positions are local: x_crs = x + x_m, y_crs = y + y_m, z unchanged"}};
+        summary["grains"] = {{"seeded", grains},
+                             {"simulated", false},
+                             {"note", "seeded and written to grains.h5 for inspection; the SPH-DEM coupling is not "
+                                      "in this run yet"}};
+    }
     std::ofstream(dir / "summary.json") << summary.dump(2) << '\n';
     staged.commit();
     spdlog::info("simulate: done, t = {} s in {} steps ({:.0f} steps/s); {} snapshots in {}", solver.time(),
                  solver.stepCount(), progress.stepsPerSecond(solver.stepCount()), series.snapshots().size(),
-                 (o.outDir / "simulate").string());
+                 (o.outDir / stage).string());
     return 0;
 }
 

@@ -5,6 +5,8 @@
 // before the run (SimulateSetup); outputs are staged in DIR/simulate.partial/ and renamed
 // at the end. Ctrl-C (SIGINT/SIGTERM) writes a checkpoint, keeps the partial folder and
 // returns kInterrupted; `--resume` continues from that checkpoint bit-identically.
+// A terrain case (with [terrain]) takes its fluid and walls from build-terrain's outputs
+// in the same DIR instead (TerrainSimulate.hpp).
 #include "pipeline/CaseFile.hpp"
 
 #include <filesystem>
@@ -21,6 +23,7 @@ struct SimulateOptions {
     int threads = 0;               // > 0 overrides simulate.threads
     std::optional<double> stopAt;  // s: behave as if interrupted at the first step past it
     std::string commandLine;       // how this run was started, for the resume hint
+    std::string scenario;          // [[scenario]] name ("" = base case); output DIR/simulate-NAME
 };
 
 constexpr int kInterrupted = 130;  // exit code of an interrupted run (checkpoint written), as after SIGINT

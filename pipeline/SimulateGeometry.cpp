@@ -72,19 +72,7 @@ TriangleSurface closedCylinder(const Vec3& base, char axis, double radius, doubl
     return s;
 }
 
-TriangleSurface meshGroup(const std::filesystem::path& file, const std::string& group, const std::string& name,
-                          const std::string& where) {
-    if (!std::filesystem::is_regular_file(file))
-        throw InputError(fmt::format("{} = \"{}\": mesh file not found (run `pipeline build-terrain` first?)", where,
-                                     file.string()));
-    const mesh::SurfaceMesh m = mesh::readMsh(file);
-    const int part = m.partIndex(group);
-    if (part < 0) {
-        std::string have;
-        for (const auto& p : m.partNames) have += (have.empty() ? "" : ", ") + p;
-        throw InputError(fmt::format("{}: {} has no physical group '{}' (it has: {})", where, file.string(), group,
-                                     have.empty() ? "none" : have));
-    }
+TriangleSurface meshPart(const mesh::SurfaceMesh& m, int part, const std::string& name, const std::string& where) {
     TriangleSurface s;
     s.partNames = {name};
     std::vector<int> renumber(m.nodes.size(), -1);
@@ -105,6 +93,22 @@ TriangleSurface meshGroup(const std::filesystem::path& file, const std::string& 
     }
     s.validate(where);
     return s;
+}
+
+TriangleSurface meshGroup(const std::filesystem::path& file, const std::string& group, const std::string& name,
+                          const std::string& where) {
+    if (!std::filesystem::is_regular_file(file))
+        throw InputError(fmt::format("{} = \"{}\": mesh file not found (run `pipeline build-terrain` first?)", where,
+                                     file.string()));
+    const mesh::SurfaceMesh m = mesh::readMsh(file);
+    const int part = m.partIndex(group);
+    if (part < 0) {
+        std::string have;
+        for (const auto& p : m.partNames) have += (have.empty() ? "" : ", ") + p;
+        throw InputError(fmt::format("{}: {} has no physical group '{}' (it has: {})", where, file.string(), group,
+                                     have.empty() ? "none" : have));
+    }
+    return meshPart(m, part, name, where);
 }
 
 }  // namespace sabo

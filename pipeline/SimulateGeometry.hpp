@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <string>
 
+#include "mesh/SurfaceMesh.hpp"
 #include "solver/fem/TriangleSurface.hpp"
 
 namespace sabo {
@@ -20,6 +21,11 @@ solver::TriangleSurface closedBox(const solver::Vec3& lo, const solver::Vec3& hi
 // out-of-plane faces), spanning y in [base.y, base.y + height].
 solver::TriangleSurface closedCylinder(const solver::Vec3& base, char axis, double radius, double height,
                                        int segments, int dim, const std::string& name);
+
+// The triangles of part index `part` of a surface mesh, as one part `name` (only the
+// nodes they use). Throws InputError naming `where` when they are malformed.
+solver::TriangleSurface meshPart(const mesh::SurfaceMesh& m, int part, const std::string& name,
+                                 const std::string& where);
 
 // The triangles of physical group `group` of a .msh file, as one part `name`.
 // Throws InputError naming `where` if the file is missing or lacks the group

@@ -2,6 +2,7 @@
 // meaning (README's case-file reference is generated from them). Defaults of the
 // numerical parameters are the solver's own (solver/core/SolverConfig.hpp, Material.hpp).
 #include "pipeline/Simulate.hpp"
+#include "pipeline/TerrainSimulate.hpp"
 
 #include "solver/core/Material.hpp"
 #include "solver/core/SolverConfig.hpp"
@@ -16,12 +17,12 @@ std::vector<ParamSpec> simulateParameters() {
     const solver::SolverConfig c;
     const solver::MaterialParams m;
     const char* forSimulate = "(required by simulate)";
-    return {
+    std::vector<ParamSpec> all = {
         // [simulate]: run control and numerics.
         {.key = "simulate.dimension", .type = T::Integer, .defaultValue = 3LL, .min = 2, .max = 3,
          .doc = "2: plane flow in the x-z plane (y is out of plane, masses and forces per metre of depth); "
                 "3: full 3D."},
-        {.key = "simulate.particle_spacing", .type = T::Number, .unit = "m", .defaultText = forSimulate, .min = 0,
+        {.key = "simulate.particle_spacing", .type = T::Number, .unit = "m", .defaultText = "(required by simulate; terrain cases: seeding.particle_spacing)", .min = 0,
          .max = inf, .minExclusive = true, .doc = "Initial particle spacing L0 of the fluid blocks."},
         {.key = "simulate.h_over_L0", .type = T::Number, .defaultValue = c.h_over_L0, .min = 1, .max = 1.5,
          .minExclusive = true, .doc = "Smoothing length h as a multiple of L0 (h must lie in (L0, 1.5 L0])."},
@@ -134,6 +135,8 @@ std::vector<ParamSpec> simulateParameters() {
         {.key = "rigid[].group", .type = T::String, .defaultText = "(mesh: required)",
          .doc = "Physical group (part) of the mesh file to use."},
     };
+    for (auto& p : terrainSimulateParameters()) all.push_back(p);
+    return all;
 }
 
 }  // namespace sabo

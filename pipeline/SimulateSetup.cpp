@@ -9,6 +9,7 @@
 #include <spdlog/spdlog.h>
 
 #include "pipeline/SimulateGeometry.hpp"
+#include "pipeline/TerrainSimulate.hpp"
 #include "solver/core/ParticleFill.hpp"
 #include "solver/fem/RigidSurface.hpp"
 #include "solver/sph/Murnaghan.hpp"
@@ -35,10 +36,10 @@ void requireKey(const CaseFile& cf, const std::string& key, const std::string& w
     if (!cf.has(key)) throw InputError(fmt::format("{}: required key '{}' is missing ({})", cf.file().string(), key, why));
 }
 
-solver::SolverConfig readConfig(const CaseFile& cf) {
+solver::SolverConfig readConfig(const CaseFile& cf, double particleSpacing) {
     solver::SolverConfig c;
     c.dim = static_cast<int>(cf.integer("simulate.dimension"));
-    c.particle_spacing = cf.number("simulate.particle_spacing");
+    c.particle_spacing = particleSpacing;
     c.h_over_L0 = cf.number("simulate.h_over_L0");
     c.kernel = cf.string("simulate.kernel") == "wendland_c2" ? solver::KernelType::WendlandC2
                                                              : solver::KernelType::CubicSpline;
@@ -212,16 +213,27 @@ std::vector<RigidPart> readRigids(const CaseFile& cf, const solver::SolverConfig
 
 }  // namespace
 
-SimulationCase readSimulationCase(const CaseFile& cf) {
+SimulationCase readSimulationCase(const CaseFile& cf, const SimulationInputs& in) {
     cf.requireTable("simulate", "`pipeline simulate` needs [simulate] with particle_spacing and end_time");
-    requireKey(cf, "simulate.particle_spacing", "the initial particle spacing L0, m");
+    const bool terrain = isTerrainCase(cf);
+    if (!terrain) requireKey(cf, "simulate.particle_spacing", "the initial particle spacing L0, m");
+    else if (cf.has("simulate.particle_spacing"))
+        bad(cf, "simulate.particle_spacing", fmt::format("{}", cf.number("simulate.particle_spacing")),
+            "a terrain case (one with [terrain]) seeds its slurry at seeding.particle_spacing; set that instead");
     requireKey(cf, "simulate.end_time", "the simulated time to run, s");
     SimulationCase sc;
     sc.file = cf.file().string();
-    sc.config = readConfig(cf);
+    sc.config = readConfig(cf, cf.number(terrain ? "seeding.particle_spacing" : "simulate.particle_spacing"));
     sc.materials = readMaterials(cf);
-    sc.fluids = readFluids(cf, sc.materials, sc.config);
-    sc.rigids = readRigids(cf, sc.config);
+    if (terrain) {
+        readTerrainCase(cf, in, sc);
+    } else {
+        if (!in.scenario.empty() && !cf.strings(fmt::format("scenario[{}].remove_structures", findScenario(cf, in.scenario))).empty())
+            bad(cf, fmt::format("scenario[{}].remove_structures", findScenario(cf, in.scenario)), "[...]",
+                "only terrain cases (with [terrain]) have structures to remove");
+        sc.fluids = readFluids(cf, sc.materials, sc.config);
+        sc.rigids = readRigids(cf, sc.config);
+    }
     sc.endTime = cf.number("simulate.end_time");
     sc.outputInterval = cf.optionalNumber("simulate.output_interval").value_or(sc.endTime / 50.0);
     sc.probeInterval = cf.optionalNumber("simulate.probe_interval").value_or(sc.outputInterval / 10.0);
@@ -242,6 +254,11 @@ SimulationCase readSimulationCase(const CaseFile& cf) {
         }
         v0 = std::max(v0, b.velocity.norm());
     }
+    for (const auto& f : sc.seeded)
+        for (const Vec3& x : f.positions) {
+            top = std::max(top, x.dot(up) + 0.5 * sc.config.particle_spacing);
+            low = std::min(low, x.dot(up));
+        }
     for (const auto& r : sc.rigids)
         for (const Vec3& x : r.surface.nodes) low = std::min(low, x.dot(up));
     sc.fallHeight = top - low;
@@ -311,11 +328,18 @@ solver::Solver buildSolver(const SimulationCase& sc, bool fillParticles) {
             if (b.hydrostatic) P.rho[i] = solver::murnaghan::density(mat.rho0 * gNorm * (top - P.x[i].dot(up)), mat);
         }
     }
+    std::vector<std::string> blockKey;
+    for (const auto& b : sc.fluids) blockKey.push_back(b.key);
+    for (const auto& f : sc.seeded) {
+        blockStart.push_back(P.size());
+        blockKey.push_back(f.key);
+        addSeededFluid(P, f, sc.materials[f.material], L0, gNorm);
+    }
     blockStart.push_back(P.size());
     auto blockOf = [&](std::size_t i) {
         std::size_t k = 0;
         while (blockStart[k + 1] <= i) ++k;
-        return sc.fluids[k].key;
+        return blockKey[k];
     };
 
     // Overlap: every particle at least L0/2 in front of every wall (the fill keeps L0/2

@@ -4,7 +4,9 @@
 // is at least 10 x the case's velocity scale, meshes and their groups exist, fluid and
 // walls do not overlap). Errors are sabo::InputError naming the file, the key and the
 // value, e.g. "case.toml: material[0].c0 = 5: below 10 x velocity scale ...".
+#include <filesystem>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -29,12 +31,43 @@ struct RigidPart {
     std::function<bool(const solver::Vec3&)> forbidden;
 };
 
+// Particles seeded by a terrain case (the source zone's slurry), local coordinates.
+struct SeededFluid {
+    std::string key;  // "source zone 'source'", for messages
+    int material = 0;
+    std::vector<solver::Vec3> positions;
+    bool hydrostatic = true;
+};
+
+// What a terrain case (one with a [terrain] table, TerrainSimulate.hpp) adds: where the
+// local coordinates sit in the CRS and the grains seeded in the sediment zones (written
+// for inspection; not simulated until the SPH-DEM coupling lands).
+struct TerrainRun {
+    double originX = 0, originY = 0;  // m, CRS coordinates of the local origin
+    std::string crsName, crsWkt;
+    std::string scenario;                       // "" for the base case
+    std::vector<std::string> removedStructures;
+    struct Grains {
+        std::string zone;
+        std::vector<solver::Vec3> centres;  // local coordinates
+        std::vector<double> radii;          // m
+    };
+    std::vector<Grains> sediments;
+};
+
+struct SimulationInputs {
+    std::filesystem::path buildDir;  // build-terrain's --out folder (terrain cases)
+    std::string scenario;            // [[scenario]] name, "" for none
+};
+
 struct SimulationCase {
     std::string file;  // case file, for messages
     solver::SolverConfig config;
     std::vector<solver::MaterialParams> materials;
     std::vector<FluidBlock> fluids;
     std::vector<RigidPart> rigids;
+    std::vector<SeededFluid> seeded;
+    std::optional<TerrainRun> terrain;  // set for terrain cases
     double endTime = 0, outputInterval = 0, probeInterval = 0, checkpointInterval = 0;
     double velocityScale = 0, fallHeight = 0;  // m/s, m
     int threads = 0;
@@ -42,8 +75,9 @@ struct SimulationCase {
     std::string fingerprint() const;
 };
 
-// Reads and checks everything that needs no particles.
-SimulationCase readSimulationCase(const CaseFile& cf);
+// Reads and checks everything that needs no particles (a terrain case also loads
+// build-terrain's outputs from inputs.buildDir and seeds its zones).
+SimulationCase readSimulationCase(const CaseFile& cf, const SimulationInputs& inputs = {});
 
 // A solver with the case's walls; with fillParticles also the fluid blocks, after which
 // the fluid-wall overlap is checked (throws InputError naming both blocks).

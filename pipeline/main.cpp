@@ -1,6 +1,8 @@
 // pipeline: the sabo command line, one subcommand per stage.
 //   pipeline build-terrain --case data/yohutagawa/case.toml --out runs/yohutagawa
 //   pipeline simulate --case data/cases/dambreak2d/case.toml --out runs/dambreak2d [--resume]
+//   pipeline simulate --case data/yohutagawa/case.toml --out runs/yohutagawa [--scenario no_dam]
+//     (a terrain case: after build-terrain into the same --out; a scenario writes DIR/simulate-NAME)
 //   pipeline schema                      (the case-file reference, Markdown)
 // Exit codes: 0 success, 2 bad input (the message names file, key and value),
 // 130 simulate interrupted (Ctrl-C; a checkpoint was written, --resume continues),
@@ -8,6 +10,7 @@
 #include "pipeline/BuildTerrain.hpp"
 #include "pipeline/CaseSchema.hpp"
 #include "pipeline/Simulate.hpp"
+#include "pipeline/TerrainSimulate.hpp"
 #include "terrain/Error.hpp"
 
 #include <CLI/CLI.hpp>
@@ -60,9 +63,12 @@ int main(int argc, char** argv) {
     CommonOptions sim;
     bool resume = false;
     std::optional<double> stopAt;
+    std::string scenario;
     auto* simulate = app.add_subcommand("simulate", "Case (fluid blocks, materials, walls) → SPH run: snapshots, probes");
     addCaseOptions(*simulate, sim);
     simulate->add_flag("--resume", resume, "Continue the interrupted run in DIR/simulate.partial from its checkpoint");
+    simulate->add_option("--scenario", scenario,
+                         "Run the case file's [[scenario]] of this name (its set overrides, then --set) into DIR/simulate-NAME");
     simulate->add_option("--stop-at", stopAt, "Stop (as on Ctrl-C, with a checkpoint) at this simulated time, s");
     auto* schema = app.add_subcommand("schema", "Print the case-file reference (Markdown)");
 
@@ -82,12 +88,18 @@ int main(int argc, char** argv) {
             sabo::buildTerrain(cf, {outputDir(terrain, cf)});
         }
         if (*simulate) {
-            const auto cf = loadCase(sim);
+            auto cf = loadCase(sim);
+            if (!scenario.empty()) {  // the scenario's overrides first, the command line's last (they win)
+                std::vector<std::string> all = sabo::scenarioOverrides(cf, scenario);
+                all.insert(all.end(), sim.overrides.begin(), sim.overrides.end());
+                cf = sabo::CaseFile::load(sim.casePath, sabo::caseParameters(), all);
+            }
             const auto out = outputDir(sim, cf);
             std::string again = fmt::format("{} simulate --case {} --out {}", argv[0], sim.casePath, out.string());
+            if (!scenario.empty()) again += fmt::format(" --scenario {}", scenario);
             for (const auto& s : sim.overrides) again += fmt::format(" --set '{}'", s);
             if (sim.threads > 0) again += fmt::format(" --threads {}", sim.threads);
-            return sabo::simulate(cf, {out, resume, sim.threads, stopAt, again + " --resume"});
+            return sabo::simulate(cf, {out, resume, sim.threads, stopAt, again + " --resume", scenario});
         }
     } catch (const sabo::InputError& e) {
         spdlog::error("{}", e.what());
