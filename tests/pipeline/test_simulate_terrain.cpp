@@ -1,0 +1,184 @@
+// `pipeline simulate` on a terrain case, end to end: build-terrain on the synthetic valley
+// (SyntheticCase.hpp: floor falling towards -y at slope 0.2), then a coarse SPH run
+// (L0 = 2 m, 2 s): exit 0, mass conserved in every snapshot, no particle below the
+// terrain mesh, the slurry's centre of mass moves downhill, the local origin and the
+// (not simulated) grains are written, a scenario removes the check dam, and bad inputs
+// exit 2 naming the key.
+#include "pipeline/SimulateGeometry.hpp"
+#include "pipeline/TerrainCase.hpp"
+#include "solver/fem/RigidSurface.hpp"
+#include "solver/io/Hdf5.hpp"
+#include "solver/io/Snapshot.hpp"
+
+#include "SyntheticCase.hpp"
+
+#include <catch2/catch.hpp>
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <iostream>
+
+using namespace sabo;
+using namespace sabo::test;
+namespace fs = std::filesystem;
+
+namespace {
+
+// The slurry of the study but with a yield stress the synthetic valley's ~2 m deep
+// source can exceed (the published 40 kPa would need ~10 m: CASE-YOHUTAGAWA.md).
+const char* kSimulate = R"(
+[simulate]
+dimension = 3
+end_time = 2.0
+output_interval = 0.5
+probe_interval = 0.1
+threads = 1
+[seeding]
+particle_spacing = 2.0
+[[material]]
+name = "slurry"
+model = "meph"
+rho0 = 1650.0
+mu = 0.11
+shear_modulus = 6.0e6
+yield_stress = 1.0e3
+[[scenario]]
+name = "no_dam"
+remove_structures = ["check_dam"]
+set = ["simulate.end_time=0.05"]
+[[scenario]]
+name = "typo"
+remove_structures = ["chek_dam"]
+)";
+
+nlohmann::json readJson(const fs::path& p) { return nlohmann::json::parse(std::ifstream(p)); }
+
+std::vector<solver::io::Snapshot> snapshots(const fs::path& dir) {
+    std::vector<fs::path> files;
+    for (const auto& e : fs::directory_iterator(dir / "snapshots")) files.push_back(e.path());
+    std::sort(files.begin(), files.end());
+    std::vector<solver::io::Snapshot> out;
+    for (const auto& f : files) out.push_back(solver::io::readSnapshot(f));
+    return out;
+}
+
+solver::Vec3 centreOfMass(const solver::Particles& p) {
+    solver::Vec3 s = solver::Vec3::Zero();
+    double m = 0;
+    for (std::size_t i = 0; i < p.size(); ++i) s += p.m[i] * p.x[i], m += p.m[i];
+    return s / m;
+}
+
+}  // namespace
+
+TEST_CASE("simulate runs the slurry of a terrain case over build-terrain's walls", "[simulate-terrain]") {
+    ScratchDir dir("simulate-terrain");
+    SyntheticCase c(dir);
+    c.caseExtra = kSimulate;
+    const fs::path file = c.write();
+    const fs::path out = dir / "out";
+    const std::string sim = "simulate --case " + file.string() + " --out " + out.string();
+
+    // Before build-terrain: the missing outputs are named with the command that makes them.
+    {
+        const auto r = runPipeline(sim, dir / "missing.log");
+        INFO(r.output);
+        CHECK(r.exitCode == 2);
+        CHECK_THAT(r.output, Catch::Contains("dem.tif") && Catch::Contains("pipeline build-terrain --case"));
+        CHECK(!fs::exists(out / "simulate"));
+    }
+    {
+        const auto r = runPipeline("build-terrain --case " + file.string() + " --out " + out.string(), dir / "bt.log");
+        INFO(r.output);
+        REQUIRE(r.exitCode == 0);
+    }
+    const auto r = runPipeline(sim, dir / "sim.log");
+    INFO(r.output);
+    REQUIRE(r.exitCode == 0);
+    CHECK_THAT(r.output, Catch::Contains("NOT simulated"));
+    const fs::path run = out / "simulate";
+
+    // The walls the run used, rebuilt the same way (bed lowered under the sediment).
+    TerrainCaseOptions o;
+    o.particleSpacing = 2.0;
+    o.grainSpacing = 1.5;
+    const TerrainCase tc = loadTerrainCase(out, o);
+    const solver::RigidSurface terrain(meshPart(tc.walls, tc.walls.partIndex("terrain"), "terrain", "test"), 4.0);
+
+    const auto snaps = snapshots(run);
+    REQUIRE(snaps.size() >= 5);  // t = 0, 0.5, ..., 2
+    const std::size_t n = snaps.front().particles.size();
+    CHECK(n == tc.slurry.positions.size());
+    const double mass0 = 1650.0 * 8.0 * double(n);
+    double worstMass = 0, lowest = 1e9;
+    for (const auto& s : snaps) {
+        double m = 0;
+        for (double mi : s.particles.m) m += mi;
+        worstMass = std::max(worstMass, std::abs(m - mass0) / mass0);
+        CHECK(s.particles.size() == n);
+        for (std::size_t i = 0; i < s.particles.size(); ++i) {
+            double d = 5.0;  // signed distance to the terrain (> 0 above it)
+            terrain.forEachPartHit(s.particles.x[i], 5.0, [&](const solver::SurfaceHit& h) { d = std::min(d, h.distance); });
+            lowest = std::min(lowest, d);
+        }
+    }
+    const solver::Vec3 c0 = centreOfMass(snaps.front().particles), c1 = centreOfMass(snaps.back().particles);
+    std::cout << "terrain simulate: " << n << " particles, t = " << snaps.back().time << " s; mass error " << worstMass
+              << "; closest particle to the terrain " << lowest << " m (L0 = 2 m); centre of mass moved "
+              << (c1 - c0).transpose() << " m\n";
+    CHECK(worstMass < 1e-12);
+    CHECK(lowest > 0.0);              // never behind the terrain mesh
+    CHECK(c1.z() < c0.z() - 0.5);     // downhill: lower ...
+    CHECK(c1.y() < c0.y() - 1.0);     // ... and along -y, the valley's fall line
+    CHECK(std::abs(c1.x() - c0.x()) < 1.0);  // the valley is symmetric about its thalweg
+
+    // Summary: the local origin (the DEM's SW corner), the parts, the grains not simulated.
+    const auto summary = readJson(run / "summary.json");
+    CHECK(summary["local_origin"]["x_m"].get<double>() == tc.origin.x);
+    CHECK(summary["local_origin"]["y_m"].get<double>() == tc.origin.y);
+    CHECK(summary["parts"] == nlohmann::json({"terrain", "check_dam", "building_1"}));
+    CHECK(summary["grains"]["simulated"] == false);
+    CHECK(summary["grains"]["seeded"].get<std::size_t>() == tc.sediments.at(0).bed.centres.size());
+    CHECK(summary["mass_change_relative"].get<double>() == 0.0);
+    {
+        const auto grains = solver::io::hdf5::File::openReadOnly(run / "grains.h5");
+        CHECK(grains.root().read<double>("radius").size() == tc.sediments.at(0).bed.radii.size());
+        CHECK(grains.root().doublesAttribute("origin") == std::vector<double>{tc.origin.x, tc.origin.y});
+        CHECK(fs::exists(run / "grains.xdmf"));
+    }
+    // probes.csv has a force column per part.
+    {
+        std::ifstream is(run / "probes.csv");
+        std::string header;
+        std::getline(is, header);
+        CHECK_THAT(header, Catch::Contains("check_dam") && Catch::Contains("building_1") && Catch::Contains("terrain"));
+    }
+
+    // The no_dam scenario: its own folder, no check dam among the walls, its `set` applied.
+    {
+        const auto s = runPipeline(sim + " --scenario no_dam", dir / "no_dam.log");
+        INFO(s.output);
+        REQUIRE(s.exitCode == 0);
+        const auto sum = readJson(out / "simulate-no_dam" / "summary.json");
+        CHECK(sum["parts"] == nlohmann::json({"terrain", "building_1"}));
+        CHECK(sum["end_time_s"].get<double>() == Approx(0.05).margin(0.01));
+        CHECK(sum["removed_structures"] == nlohmann::json({"check_dam"}));
+        CHECK(fs::exists(run / "summary.json"));  // the base run is untouched
+    }
+
+    // Bad inputs exit 2 naming the key.
+    auto bad = [&](const std::string& args, const std::string& log) {
+        const auto b = runPipeline(args, dir / log);
+        INFO(b.output);
+        CHECK(b.exitCode == 2);
+        return b.output;
+    };
+    CHECK_THAT(bad(sim + " --scenario nope", "nope.log"), Catch::Contains("--scenario nope") && Catch::Contains("no_dam"));
+    CHECK_THAT(bad(sim + " --scenario typo", "typo.log"),
+               Catch::Contains("scenario[1].remove_structures") && Catch::Contains("'chek_dam'") &&
+                   Catch::Contains("check_dam"));
+    CHECK(!fs::exists(out / "simulate-typo"));
+    CHECK_THAT(bad(sim + " --set simulate.particle_spacing=2", "l0.log"),
+               Catch::Contains("simulate.particle_spacing") && Catch::Contains("seeding.particle_spacing"));
+    CHECK_THAT(bad(sim + " --set simulate.dimension=2", "dim.log"), Catch::Contains("simulate.dimension"));
+}
