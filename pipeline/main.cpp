@@ -7,6 +7,7 @@
 // Exit codes: 0 success, 2 bad input (the message names file, key and value),
 // 130 simulate interrupted (Ctrl-C; a checkpoint was written, --resume continues),
 // 1 any other failure.
+#include "pipeline/BuildRigidMeshes.hpp"
 #include "pipeline/BuildTerrain.hpp"
 #include "pipeline/CaseSchema.hpp"
 #include "pipeline/Simulate.hpp"
@@ -84,8 +85,12 @@ int main(int argc, char** argv) {
         if (*buildTerrain) {
             if (terrain.threads > 0) omp_set_num_threads(terrain.threads);
             const auto cf = loadCase(terrain);
-            cf.requireTable("terrain", "`pipeline build-terrain` needs [terrain] with points and zones");
-            sabo::buildTerrain(cf, {outputDir(terrain, cf)});
+            if (!cf.hasTable("terrain") && cf.count("rigid") > 0) {  // a generic case: its walls only
+                sabo::buildRigidMeshes(cf, outputDir(terrain, cf));
+            } else {
+                cf.requireTable("terrain", "`pipeline build-terrain` needs [terrain] with points and zones");
+                sabo::buildTerrain(cf, {outputDir(terrain, cf)});
+            }
         }
         if (*simulate) {
             auto cf = loadCase(sim);

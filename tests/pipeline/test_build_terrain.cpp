@@ -282,3 +282,27 @@ TEST_CASE("build-terrain runs the Yohutagawa case into files a GIS and gmsh open
     const auto structures = mesh::readMsh(out / "mesh" / "structures.msh");
     for (const char* part : {"check_dam", "building_1", "building_2", "school"}) CHECK(structures.partIndex(part) >= 0);
 }
+
+TEST_CASE("build-terrain on a generic case writes its rigid parts as MSH 4.1", "[build-terrain][generic]") {
+    ScratchDir dir("bt-generic");
+    const auto out = dir / "obstacle";
+    const auto run = runPipeline("build-terrain --case " +
+                                     (sourceDir() / "data" / "cases" / "dambreak_obstacle3d" / "case.toml").string() +
+                                     " --out " + out.string(),
+                                 dir / "log");
+    INFO(run.output);
+    REQUIRE(run.exitCode == 0);
+    const auto m = mesh::readMsh(out / "mesh" / "rigid.msh");
+    // The tank floor is 1.6 x 0.67 m; the block a closed 0.12 x 0.12 x 0.45 m box (its
+    // faces carry their own nodes, so its volume, not edge matching, shows it closed).
+    int floor = -1, block = -1;
+    for (int p = 0; p < static_cast<int>(m.partNames.size()); ++p) {
+        if (m.partNames[p].find("floor") != std::string::npos) floor = p;
+        if (m.partNames[p] == "block") block = p;
+    }
+    REQUIRE(floor >= 0);
+    REQUIRE(block >= 0);
+    CHECK(m.area(floor) == Approx(1.6 * 0.67).epsilon(1e-9));
+    CHECK(std::abs(m.enclosedVolume(block)) == Approx(0.12 * 0.12 * 0.45).epsilon(1e-9));
+    CHECK(fs::is_regular_file(out / "mesh" / "summary.json"));
+}
