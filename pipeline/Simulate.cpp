@@ -96,10 +96,12 @@ double totalMass(const solver::Particles& p) {
 
 int simulate(const CaseFile& cf, const SimulateOptions& o) {
     // 1. The case, checked before anything is written.
+    // gmsh::initialize (reading .msh walls) resets OpenMP to 1 thread: restore the default.
+    const int defaultThreads = omp_get_max_threads();
     const SimulationCase sc = readSimulationCase(cf, {o.outDir, o.scenario});
     const std::string stage = simulateStageName(o.scenario);
     const int threads = o.threads > 0 ? o.threads : sc.threads;
-    if (threads > 0) omp_set_num_threads(threads);
+    omp_set_num_threads(threads > 0 ? threads : defaultThreads);
     const fs::path checkpointName = "checkpoint.h5";
     const fs::path resumeFrom = o.outDir / (stage + ".partial") / checkpointName;
     if (o.resume && !fs::exists(resumeFrom))
