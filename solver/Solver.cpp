@@ -121,6 +121,16 @@ StepInfo Solver::step() {
     state_.time += dt;
     spdlog::debug("step {} t = {:.6e} s dt = {:.3e} s (limited by {})", state_.step, state_.time, dt,
                   toString(limit.criterion));
+    ++criterionCount_[std::size_t(limit.criterion)];
+    if (state_.step % logInterval == 0) {  // periodic summary: which limit governs the run
+        std::string shares;
+        for (std::size_t c = 0; c < criterionCount_.size(); ++c)
+            if (criterionCount_[c] > 0)
+                shares += fmt::format(" {} {:.0f}%", toString(StepCriterion(c)), 100.0 * criterionCount_[c] / logInterval);
+        spdlog::info("solver: step {} t = {:.4f} s dt = {:.3e} s (limited by {}; last {} steps:{}), {} pairs",
+                     state_.step, state_.time, dt, toString(limit.criterion), logInterval, shares, lastPairs_);
+        criterionCount_.fill(0);
+    }
     return {state_.step, state_.time, dt, limit.criterion};
 }
 
@@ -159,10 +169,41 @@ void Solver::drift(double dt) {
 }
 
 void Solver::updateNeighbours() {
-    grid_.build(particles_.x, kernel_.support());
+    const double cell = 0.5 * kernel_.support();  // 5^3 cells around a particle
+    grid_.build(particles_.x, cell);
     if (state_.step % config_.reorder_interval == 0) {  // keep neighbours close in memory
         particles_.permute(grid_.order());
-        grid_.build(particles_.x, kernel_.support());
+        grid_.build(particles_.x, cell);
+    }
+    buildNeighbourLists();
+}
+
+// One cell search per step: both pair passes then walk these lists (the 27-cell search
+// visits ~6 candidates per neighbour). Each particle owns a fixed-stride slot range, so the
+// lists (in cell order, j = i included for its mirror image) do not depend on threads.
+void Solver::buildNeighbourLists() {
+    const Particles& P = particles_;
+    const std::size_t n = P.size();
+    const double R = kernel_.support();
+    nbrCount_.resize(n);
+    for (;;) {
+        nbr_.resize(n * nbrStride_);
+        std::uint32_t most = 0;
+        const auto count = static_cast<std::int64_t>(n);
+#pragma omp parallel for schedule(static) reduction(max : most) if (count >= parallelMinParticles)
+        for (std::int64_t i = 0; i < count; ++i) {
+            std::uint32_t c = 0;
+            std::uint32_t* mine = nbr_.data() + std::size_t(i) * nbrStride_;
+            const std::uint32_t stride = nbrStride_;
+            grid_.forEachNeighbor(P.x, std::size_t(i), R, [&](std::uint32_t j, const Vec3&, double) {
+                if (c < stride) mine[c] = j;
+                ++c;
+            });
+            nbrCount_[i] = c;
+            most = std::max(most, c);
+        }
+        if (most <= nbrStride_) break;
+        nbrStride_ = most + most / 4 + 1;  // grow with margin and redo (rare)
     }
 }
 
@@ -239,7 +280,7 @@ void Solver::updateKinematics(double dt) {
         mirror_wall::Plane planes[maxWallHits];
         const bool nearWall = wallPlanes(i, planes) > 0;
         const std::uint8_t* masks = &imageMask_[i * maxImages];
-        grid_.forEachNeighbor(P.x, i, R, [&](std::uint32_t j, const Vec3& xij, double r2) {
+        forEachListedNeighbour(i, [&](std::uint32_t j, const Vec3& xij, double r2) {
             if (nearWall) {
                 for (int k = 0; k < imageCount_[i]; ++k) {
                     Vec3 xi, shift;
@@ -291,7 +332,7 @@ void Solver::computeRates() {
         Vec3* wallAcc = &wallForce_[i * maxWallHits];
         for (int k = 0; k < nPlanes; ++k) wallAcc[k] = Vec3::Zero();
         const std::uint8_t* masks = &imageMask_[i * maxImages];
-        grid_.forEachNeighbor(P.x, i, R, [&](std::uint32_t j, const Vec3& xij, double r2) {
+        forEachListedNeighbour(i, [&](std::uint32_t j, const Vec3& xij, double r2) {
             for (int k = 0; k < imageCount_[i]; ++k) {  // mirror images of j (near walls only)
                 Vec3 xi, shift;
                 if (!mirror_wall::image(planes, masks[k], xij, xi, shift)) continue;

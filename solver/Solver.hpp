@@ -10,6 +10,7 @@
 //
 // Deterministic: every pass is gather-style (particle i sums its own neighbours in the
 // cell grid's stable order), so a run is bit-identical for any thread count.
+#include <array>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -83,6 +84,18 @@ private:
     void kick(double dt);
     void drift(double dt);
     void updateNeighbours();
+    void buildNeighbourLists();
+    // f(j, xij, r2) for the listed neighbours of i (j = i included), in cell order.
+    template <class F>
+    void forEachListedNeighbour(std::size_t i, F&& f) const {
+        const std::uint32_t* list = nbr_.data() + i * nbrStride_;
+        const Vec3& xi = particles_.x[i];
+        for (std::uint32_t k = 0; k < nbrCount_[i]; ++k) {
+            const std::uint32_t j = list[k];
+            const Vec3 xij = xi - particles_.x[j];
+            f(j, xij, xij.squaredNorm());
+        }
+    }
     void findWallHits();  // nearest wall parts within 2h of each particle, kept for the step
     int wallPlanes(std::size_t i, mirror_wall::Plane* planes) const;  // from the hits of i
     void updateKinematics(double dt);  // velocity gradient -> stress; density rate -> rho
@@ -102,11 +115,15 @@ private:
     double dtContact_ = 0.0;
     bool ready_ = false;
     std::int64_t lastPairs_ = 0;
+    static constexpr std::int64_t logInterval = 5000;  // steps between info lines
+    std::array<std::int64_t, 5> criterionCount_{};      // per StepCriterion since the last line
 
     // Per-particle scratch, recomputed every step (sized once).
     std::vector<double> pOverRho2_, soundSpeed_;
     std::vector<Sym3> sOverRho2_;
     std::vector<std::int64_t> pairCount_;
+    std::uint32_t nbrStride_ = 64;                   // slots per particle in nbr_
+    std::vector<std::uint32_t> nbr_, nbrCount_;      // neighbour lists of this step
     struct WallHit {
         SurfaceHit hit;
         int wall;  // index into walls_

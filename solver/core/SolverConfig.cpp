@@ -8,8 +8,8 @@ void SolverConfig::validate(const std::string& where) const {
     using namespace detail;
     if (dim != 2 && dim != 3) rangeError(where, "dim", "2 or 3", dim);
     requireGreater(where, "particle_spacing", particle_spacing, 0.0, "> 0 m");
-    requireGreater(where, "h_over_L0", h_over_L0, 1.0, "in (1, 1.5]");
-    requireAtMost(where, "h_over_L0", h_over_L0, 1.5, "in (1, 1.5]");
+    requireGreater(where, "h_over_L0", h_over_L0, 1.0, "in (1, 2]");
+    requireAtMost(where, "h_over_L0", h_over_L0, 2.0, "in (1, 2]");
     requireGreater(where, "cfl", cfl, 0.0, "in (0, 0.5]");
     requireAtMost(where, "cfl", cfl, 0.5, "in (0, 0.5]");
     requireGreater(where, "dt_max", dt_max, 0.0, "> 0 s");

@@ -26,7 +26,9 @@ struct SolverConfig {
     // 3: full 3D. Particle masses in 2D are per metre of depth (kg/m).
     int dim = 3;
     double particle_spacing = 0.0;  // L0, m, > 0 (no default: case-specific)
-    double h_over_L0 = 1.25;        // smoothing length ratio, (1, 1.5] (paper debris case 1.05)
+    // Smoothing length ratio, (1, 2]. Cases keep PHYSICS.md's (1, 1.5] (the case file checks
+    // it; paper debris case 1.05); up to 2 admits the reference code's h = sqrt(3) dp.
+    double h_over_L0 = 1.25;
     KernelType kernel = KernelType::CubicSpline;
     Vec3 gravity{0.0, 0.0, -9.81};  // m/s^2
 

@@ -54,4 +54,17 @@ TriangleSurface openBox(const Vec3& lo, const Vec3& hi, int dim, const std::stri
     return s;
 }
 
+TriangleSurface solidBox(const Vec3& lo, const Vec3& hi, const std::string& name) {
+    TriangleSurface s;
+    const double x0 = lo.x(), y0 = lo.y(), z0 = lo.z(), x1 = hi.x(), y1 = hi.y(), z1 = hi.z();
+    s.partNames = {name};
+    addQuad(s, {x0, y0, z0}, {x0, y1, z0}, {x1, y1, z0}, {x1, y0, z0}, 0);  // bottom, normal -z
+    addQuad(s, {x0, y0, z1}, {x1, y0, z1}, {x1, y1, z1}, {x0, y1, z1}, 0);  // top, +z
+    addQuad(s, {x0, y0, z0}, {x0, y0, z1}, {x0, y1, z1}, {x0, y1, z0}, 0);  // -x
+    addQuad(s, {x1, y0, z0}, {x1, y1, z0}, {x1, y1, z1}, {x1, y0, z1}, 0);  // +x
+    addQuad(s, {x0, y0, z0}, {x1, y0, z0}, {x1, y0, z1}, {x0, y0, z1}, 0);  // -y
+    addQuad(s, {x0, y1, z0}, {x0, y1, z1}, {x1, y1, z1}, {x1, y1, z0}, 0);  // +y
+    return s;
+}
+
 }  // namespace sabo::solver

@@ -26,4 +26,8 @@ struct TriangleSurface {
 // the y walls are omitted and the others span y in [lo.y, hi.y] (choose it around 0).
 TriangleSurface openBox(const Vec3& lo, const Vec3& hi, int dim, const std::string& prefix = "");
 
+// A closed axis-aligned block (an obstacle, a dam) as one part `name`, normals pointing
+// outwards (particles live outside).
+TriangleSurface solidBox(const Vec3& lo, const Vec3& hi, const std::string& name);
+
 }  // namespace sabo::solver

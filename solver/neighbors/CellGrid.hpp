@@ -1,10 +1,10 @@
 #pragma once
-// Uniform cell grid for fixed-radius neighbour search (cell edge = search radius, so the
-// 27 cells around a particle hold all its neighbours). Particles are counting-sorted by
+// Uniform cell grid for fixed-radius neighbour search (the cells within ceil(radius/edge)
+// of a particle's cell hold all its neighbours). Particles are counting-sorted by
 // cell (stable: ties keep index order), so neighbour iteration order depends only on the
 // positions, never on the thread count -- the root of bit-identical runs.
-// Cells are numbered x-fastest; the three cells of one x-row are contiguous in order(),
-// so a neighbour query walks 9 contiguous ranges. No physics here.
+// Cells are numbered x-fastest; the cells of one x-row are contiguous in order(), so a
+// neighbour query walks one contiguous range per (y, z) row. No physics here.
 #include <cmath>
 #include <cstdint>
 #include <vector>
@@ -26,7 +26,9 @@ public:
     std::int64_t cellCount() const { return std::int64_t(nx_) * ny_ * nz_; }
 
     // Calls f(j, xij, r2) for every particle j (including i itself) with
-    // r2 = |x_i - x_j|^2 < radius^2, xij = x_i - x_j. Requires radius <= cellSize().
+    // r2 = |x_i - x_j|^2 < radius^2, xij = x_i - x_j. Any radius: the search reaches
+    // ceil(radius / cellSize()) cells each way (cells of radius/2 visit 42% fewer candidates
+    // than cells of radius).
     template <class F>
     void forEachNeighbor(const std::vector<Vec3>& x, std::size_t i, double radius, F&& f) const {
         forEachNear(x, x[i], radius, f);
@@ -38,9 +40,10 @@ public:
         const double r2max = radius * radius;
         const int cx = clampCell(p.x() - origin_.x(), nx_), cy = clampCell(p.y() - origin_.y(), ny_),
                   cz = clampCell(p.z() - origin_.z(), nz_);
-        const int x0 = cx > 0 ? cx - 1 : 0, x1 = cx + 1 < nx_ ? cx + 1 : nx_ - 1;
-        for (int kz = (cz > 0 ? cz - 1 : 0); kz <= cz + 1 && kz < nz_; ++kz) {
-            for (int ky = (cy > 0 ? cy - 1 : 0); ky <= cy + 1 && ky < ny_; ++ky) {
+        const int reach = static_cast<int>(std::ceil(radius * invCell_ - 1e-9));
+        const int x0 = cx > reach ? cx - reach : 0, x1 = cx + reach < nx_ ? cx + reach : nx_ - 1;
+        for (int kz = (cz > reach ? cz - reach : 0); kz <= cz + reach && kz < nz_; ++kz) {
+            for (int ky = (cy > reach ? cy - reach : 0); ky <= cy + reach && ky < ny_; ++ky) {
                 const std::int64_t row = (std::int64_t(kz) * ny_ + ky) * nx_;
                 const std::uint32_t b = cellStart_[row + x0], e = cellStart_[row + x1 + 1];
                 for (std::uint32_t k = b; k < e; ++k) {

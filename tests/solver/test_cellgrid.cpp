@@ -22,11 +22,13 @@ std::vector<Vec3> randomCloud(std::size_t n, int dim, unsigned seed) {
 }  // namespace
 
 TEST_CASE("cell grid finds exactly the brute-force neighbours", "[neighbors]") {
+    // Cells as large as the radius (27-cell search) and half of it (125 cells, the solver's).
+    for (const double cellOverRadius : {1.0, 0.5})
     for (int dim : {2, 3}) {
         const auto x = randomCloud(2000, dim, 7u + dim);
         const double radius = 0.15;
         CellGrid grid;
-        grid.build(x, radius);
+        grid.build(x, cellOverRadius * radius);
         // order() is a permutation.
         std::vector<std::uint32_t> sorted = grid.order();
         std::sort(sorted.begin(), sorted.end());
@@ -46,7 +48,7 @@ TEST_CASE("cell grid finds exactly the brute-force neighbours", "[neighbors]") {
             pairs += brute.size();
             if (found != brute) ++mismatches;
         }
-        INFO("dim " << dim << ": " << pairs << " brute-force pairs");
+        INFO("dim " << dim << ", cell/radius " << cellOverRadius << ": " << pairs << " brute-force pairs");
         CHECK(mismatches == 0);
         CHECK(pairs > 4 * x.size());  // the test exercised real neighbourhoods
     }
