@@ -190,7 +190,7 @@ void Solver::buildNeighbourLists() {
         nbr_.resize(n * nbrStride_);
         std::uint32_t most = 0;
         const auto count = static_cast<std::int64_t>(n);
-#pragma omp parallel for schedule(static) reduction(max : most) if (count >= parallelMinParticles)
+#pragma omp parallel for schedule(dynamic, 512) reduction(max : most) if (count >= parallelMinParticles)
         for (std::int64_t i = 0; i < count; ++i) {
             std::uint32_t c = 0;
             std::uint32_t* mine = nbr_.data() + std::size_t(i) * nbrStride_;
@@ -276,30 +276,33 @@ void Solver::updateKinematics(double dt) {
     forEachParticle(P.size(), [&](std::size_t i) {
         Mat3 L = Mat3::Zero();
         double drho = 0.0;
-        const double c0i = materials_[P.material[i]].c0;
-        mirror_wall::Plane planes[maxWallHits];
-        const bool nearWall = wallPlanes(i, planes) > 0;
-        const std::uint8_t* masks = &imageMask_[i * maxImages];
-        forEachListedNeighbour(i, [&](std::uint32_t j, const Vec3& xij, double r2) {
-            if (nearWall) {
+        const Vec3 vi = P.v[i];
+        const double rhoi = P.rho[i], c0i = materials_[P.material[i]].c0;
+        forEachListedNeighbour(i, [&](std::uint32_t j, const Vec3& xij, double r2) {  // fluid pairs
+            if (j == i) return;
+            const Vec3 gW = kernel_.gradW(xij, std::sqrt(r2));
+            const Vec3 vij = vi - P.v[j];
+            L -= velocity_gradient::pair(P.m[j], P.rho[j], vij, gW);
+            drho += continuity::pair(P.m[j], vij, gW);
+            if (delta > 0.0) drho += density_diffusion::pair(delta, h, c0i, rhoi, P.rho[j], P.m[j], xij, r2, gW);
+        });
+        if (imageCount_[i] > 0) {  // mirror images of the neighbours (and of i) behind walls
+            mirror_wall::Plane planes[maxWallHits];
+            wallPlanes(i, planes);
+            const std::uint8_t* masks = &imageMask_[i * maxImages];
+            forEachListedNeighbour(i, [&](std::uint32_t j, const Vec3& xij, double) {
                 for (int k = 0; k < imageCount_[i]; ++k) {
                     Vec3 xi, shift;
                     if (!mirror_wall::image(planes, masks[k], xij, xi, shift)) continue;
                     const double ri2 = xi.squaredNorm();
                     if (!(ri2 < R2)) continue;
                     const Vec3 gW = kernel_.gradW(xi, std::sqrt(ri2));
-                    const Vec3 vij = P.v[i] - mirror_wall::reflect(P.v[j], planes, masks[k]);
-                    L -= velocity_gradient::pair(P.m[j], P.rho[j], noSlip ? Vec3(P.v[i] + P.v[j]) : vij, gW);
+                    const Vec3 vij = vi - mirror_wall::reflect(P.v[j], planes, masks[k]);
+                    L -= velocity_gradient::pair(P.m[j], P.rho[j], noSlip ? Vec3(vi + P.v[j]) : vij, gW);
                     drho += continuity::pair(P.m[j], vij, gW);
                 }
-            }
-            if (j == i) return;
-            const Vec3 gW = kernel_.gradW(xij, std::sqrt(r2));
-            const Vec3 vij = P.v[i] - P.v[j];
-            L -= velocity_gradient::pair(P.m[j], P.rho[j], vij, gW);
-            drho += continuity::pair(P.m[j], vij, gW);
-            if (delta > 0.0) drho += density_diffusion::pair(delta, h, c0i, P.rho[i], P.rho[j], P.m[j], xij, r2, gW);
-        });
+            });
+        }
         P.drho[i] = drho;
         const MaterialParams& mat = materials_[P.material[i]];
         const Sym3 D = velocity_gradient::strainRate(L);
@@ -326,41 +329,46 @@ void Solver::computeRates() {
     const bool noSlip = config_.contact.no_slip;
     forEachParticle(P.size(), [&](std::size_t i) {
         Vec3 acc = Vec3::Zero();
-        std::int64_t pairs = 0;
+        const Vec3 vi = P.v[i];
+        const double rhoi = P.rho[i], ci = soundSpeed_[i], pri = pOverRho2_[i];
+        const Sym3 sri = sOverRho2_[i];
+        forEachListedNeighbour(i, [&](std::uint32_t j, const Vec3& xij, double r2) {  // fluid pairs
+            if (j == i) return;
+            const Vec3 gW = kernel_.gradW(xij, std::sqrt(r2));
+            const Vec3 vij = vi - P.v[j];
+            const double pi = artificial_viscosity::pi(vij, xij, r2, h, ci, soundSpeed_[j], rhoi, P.rho[j], alpha, beta);
+            acc += momentum::pair(P.m[j], pri, pOverRho2_[j], sri, sOverRho2_[j], pi, gW);
+        });
+        std::int64_t pairs = std::int64_t(nbrCount_[i]) - 1;
         mirror_wall::Plane planes[maxWallHits];
         const int nPlanes = wallPlanes(i, planes);
         Vec3* wallAcc = &wallForce_[i * maxWallHits];
         for (int k = 0; k < nPlanes; ++k) wallAcc[k] = Vec3::Zero();
-        const std::uint8_t* masks = &imageMask_[i * maxImages];
-        forEachListedNeighbour(i, [&](std::uint32_t j, const Vec3& xij, double r2) {
-            for (int k = 0; k < imageCount_[i]; ++k) {  // mirror images of j (near walls only)
-                Vec3 xi, shift;
-                if (!mirror_wall::image(planes, masks[k], xij, xi, shift)) continue;
-                const double ri2 = xi.squaredNorm();
-                if (!(ri2 < R2)) continue;
-                ++pairs;
-                const MaterialParams& mj = materials_[P.material[j]];
-                const double pj = std::max(P.p[j] + P.rho[j] * g.dot(shift), mj.p_cut);
-                const double cj = soundSpeed_[j], rhoj = P.rho[j] + (pj - P.p[j]) / (cj * cj);
-                const Vec3 gW = kernel_.gradW(xi, std::sqrt(ri2));
-                const Vec3 vij = noSlip ? Vec3(P.v[i] + P.v[j]) : Vec3(P.v[i] - mirror_wall::reflect(P.v[j], planes, masks[k]));
-                const double pi = artificial_viscosity::pi(vij, xi, ri2, h, soundSpeed_[i], cj, P.rho[i], rhoj, alpha, beta);
-                const Vec3 a = momentum::pair(P.m[j], pOverRho2_[i], pj / (rhoj * rhoj), sOverRho2_[i],
-                                              mirror_wall::reflect(sOverRho2_[j], planes, masks[k]), pi, gW);
-                // The wall carries the image's force; a corner image is shared by its planes.
-                const unsigned mask = masks[k];
-                const Vec3 share = a / double(mirror_wall::planeCount(mask));
-                for (int q = 0; q < nPlanes; ++q)
-                    if ((mask >> q) & 1u) wallAcc[q] += share;
-            }
-            if (j == i) return;
-            ++pairs;
-            const Vec3 gW = kernel_.gradW(xij, std::sqrt(r2));
-            const Vec3 vij = P.v[i] - P.v[j];
-            const double pi = artificial_viscosity::pi(vij, xij, r2, h, soundSpeed_[i], soundSpeed_[j], P.rho[i],
-                                                       P.rho[j], alpha, beta);
-            acc += momentum::pair(P.m[j], pOverRho2_[i], pOverRho2_[j], sOverRho2_[i], sOverRho2_[j], pi, gW);
-        });
+        if (imageCount_[i] > 0) {  // mirror images: their force is the walls' force
+            const std::uint8_t* masks = &imageMask_[i * maxImages];
+            forEachListedNeighbour(i, [&](std::uint32_t j, const Vec3& xij, double) {
+                for (int k = 0; k < imageCount_[i]; ++k) {
+                    Vec3 xi, shift;
+                    if (!mirror_wall::image(planes, masks[k], xij, xi, shift)) continue;
+                    const double ri2 = xi.squaredNorm();
+                    if (!(ri2 < R2)) continue;
+                    ++pairs;
+                    const MaterialParams& mj = materials_[P.material[j]];
+                    const double pj = std::max(P.p[j] + P.rho[j] * g.dot(shift), mj.p_cut);
+                    const double cj = soundSpeed_[j], rhoj = P.rho[j] + (pj - P.p[j]) / (cj * cj);
+                    const Vec3 gW = kernel_.gradW(xi, std::sqrt(ri2));
+                    const Vec3 vij = noSlip ? Vec3(vi + P.v[j]) : Vec3(vi - mirror_wall::reflect(P.v[j], planes, masks[k]));
+                    const double pi = artificial_viscosity::pi(vij, xi, ri2, h, ci, cj, rhoi, rhoj, alpha, beta);
+                    const Vec3 a = momentum::pair(P.m[j], pri, pj / (rhoj * rhoj), sri,
+                                                  mirror_wall::reflect(sOverRho2_[j], planes, masks[k]), pi, gW);
+                    // A corner image is shared by its planes.
+                    const unsigned mask = masks[k];
+                    const Vec3 share = a / double(mirror_wall::planeCount(mask));
+                    for (int q = 0; q < nPlanes; ++q)
+                        if ((mask >> q) & 1u) wallAcc[q] += share;
+                }
+            });
+        }
         for (int k = 0; k < nPlanes; ++k) wallAcc[k] *= P.m[i];  // now a force, N
         P.a[i] = acc + g;
         pairCount_[i] = pairs;

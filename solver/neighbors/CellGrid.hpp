@@ -80,10 +80,13 @@ private:
 // made an 800-particle test take minutes. Results are identical either way.
 constexpr std::int64_t parallelMinParticles = 4096;
 
+// Chunks are handed out dynamically: on a shared machine a static split waits for the
+// thread whose core is busy (2 threads ran slower than 1). Each i is computed the same
+// way whichever thread takes it, so results stay independent of the schedule.
 template <class F>
 void forEachParticle(std::size_t n, F&& f) {
     const auto count = static_cast<std::int64_t>(n);
-#pragma omp parallel for schedule(static) if (count >= parallelMinParticles)
+#pragma omp parallel for schedule(dynamic, 512) if (count >= parallelMinParticles)
     for (std::int64_t i = 0; i < count; ++i) f(static_cast<std::size_t>(i));
 }
 
