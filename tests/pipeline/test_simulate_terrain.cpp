@@ -156,13 +156,15 @@ TEST_CASE("simulate runs the slurry of a terrain case over build-terrain's walls
 
     // The no_dam scenario: its own folder, no check dam among the walls, its `set` applied.
     {
-        const auto s = runPipeline(sim + " --scenario no_dam", dir / "no_dam.log");
+        // --threads 2 also checks that reading the meshes (gmsh resets OpenMP) keeps it.
+        const auto s = runPipeline(sim + " --scenario no_dam --threads 2", dir / "no_dam.log");
         INFO(s.output);
         REQUIRE(s.exitCode == 0);
         const auto sum = readJson(out / "simulate-no_dam" / "summary.json");
         CHECK(sum["parts"] == nlohmann::json({"terrain", "building_1"}));
         CHECK(sum["end_time_s"].get<double>() == Approx(0.05).margin(0.01));
         CHECK(sum["removed_structures"] == nlohmann::json({"check_dam"}));
+        CHECK(sum["threads"] == 2);
         CHECK(fs::exists(run / "summary.json"));  // the base run is untouched
     }
 
