@@ -271,7 +271,7 @@ void Solver::updatePressure() {
 // One pass gathers the velocity gradient and the density rate; a second applies them.
 void Solver::updateKinematics(double dt) {
     Particles& P = particles_;
-    const double R = kernel_.support(), R2 = R * R, h = kernel_.h(), delta = config_.delta_sph;
+    const double h = kernel_.h(), delta = config_.delta_sph;
     const bool noSlip = config_.contact.no_slip;
     forEachParticle(P.size(), [&](std::size_t i) {
         Mat3 L = Mat3::Zero();
@@ -289,18 +289,11 @@ void Solver::updateKinematics(double dt) {
         if (imageCount_[i] > 0) {  // mirror images of the neighbours (and of i) behind walls
             mirror_wall::Plane planes[maxWallHits];
             wallPlanes(i, planes);
-            const std::uint8_t* masks = &imageMask_[i * maxImages];
-            forEachListedNeighbour(i, [&](std::uint32_t j, const Vec3& xij, double) {
-                for (int k = 0; k < imageCount_[i]; ++k) {
-                    Vec3 xi, shift;
-                    if (!mirror_wall::image(planes, masks[k], xij, xi, shift)) continue;
-                    const double ri2 = xi.squaredNorm();
-                    if (!(ri2 < R2)) continue;
-                    const Vec3 gW = kernel_.gradW(xi, std::sqrt(ri2));
-                    const Vec3 vij = vi - mirror_wall::reflect(P.v[j], planes, masks[k]);
-                    L -= velocity_gradient::pair(P.m[j], P.rho[j], noSlip ? Vec3(vi + P.v[j]) : vij, gW);
-                    drho += continuity::pair(P.m[j], vij, gW);
-                }
+            forEachMirrorImage(i, planes, [&](std::uint32_t j, unsigned mask, const Vec3&, const Vec3&, double,
+                                              const Vec3& gW) {
+                const Vec3 vij = vi - mirror_wall::reflect(P.v[j], planes, mask);
+                L -= velocity_gradient::pair(P.m[j], P.rho[j], noSlip ? Vec3(vi + P.v[j]) : vij, gW);
+                drho += continuity::pair(P.m[j], vij, gW);
             });
         }
         P.drho[i] = drho;
@@ -323,7 +316,7 @@ void Solver::updateKinematics(double dt) {
 
 void Solver::computeRates() {
     Particles& P = particles_;
-    const double R = kernel_.support(), R2 = R * R, h = kernel_.h();
+    const double h = kernel_.h();
     const Vec3 g = gravity::acceleration(config_.gravity);
     const double alpha = config_.av_alpha, beta = config_.av_beta;
     const bool noSlip = config_.contact.no_slip;
@@ -345,28 +338,19 @@ void Solver::computeRates() {
         Vec3* wallAcc = &wallForce_[i * maxWallHits];
         for (int k = 0; k < nPlanes; ++k) wallAcc[k] = Vec3::Zero();
         if (imageCount_[i] > 0) {  // mirror images: their force is the walls' force
-            const std::uint8_t* masks = &imageMask_[i * maxImages];
-            forEachListedNeighbour(i, [&](std::uint32_t j, const Vec3& xij, double) {
-                for (int k = 0; k < imageCount_[i]; ++k) {
-                    Vec3 xi, shift;
-                    if (!mirror_wall::image(planes, masks[k], xij, xi, shift)) continue;
-                    const double ri2 = xi.squaredNorm();
-                    if (!(ri2 < R2)) continue;
-                    ++pairs;
-                    const MaterialParams& mj = materials_[P.material[j]];
-                    const double pj = std::max(P.p[j] + P.rho[j] * g.dot(shift), mj.p_cut);
-                    const double cj = soundSpeed_[j], rhoj = P.rho[j] + (pj - P.p[j]) / (cj * cj);
-                    const Vec3 gW = kernel_.gradW(xi, std::sqrt(ri2));
-                    const Vec3 vij = noSlip ? Vec3(vi + P.v[j]) : Vec3(vi - mirror_wall::reflect(P.v[j], planes, masks[k]));
-                    const double pi = artificial_viscosity::pi(vij, xi, ri2, h, ci, cj, rhoi, rhoj, alpha, beta);
-                    const Vec3 a = momentum::pair(P.m[j], pri, pj / (rhoj * rhoj), sri,
-                                                  mirror_wall::reflect(sOverRho2_[j], planes, masks[k]), pi, gW);
-                    // A corner image is shared by its planes.
-                    const unsigned mask = masks[k];
-                    const Vec3 share = a / double(mirror_wall::planeCount(mask));
-                    for (int q = 0; q < nPlanes; ++q)
-                        if ((mask >> q) & 1u) wallAcc[q] += share;
-                }
+            forEachMirrorImage(i, planes, [&](std::uint32_t j, unsigned mask, const Vec3& xi, const Vec3& shift,
+                                              double ri2, const Vec3& gW) {
+                ++pairs;
+                const MaterialParams& mj = materials_[P.material[j]];
+                const double pj = std::max(P.p[j] + P.rho[j] * g.dot(shift), mj.p_cut);
+                const double cj = soundSpeed_[j], rhoj = P.rho[j] + (pj - P.p[j]) / (cj * cj);
+                const Vec3 vij = noSlip ? Vec3(vi + P.v[j]) : Vec3(vi - mirror_wall::reflect(P.v[j], planes, mask));
+                const double pi = artificial_viscosity::pi(vij, xi, ri2, h, ci, cj, rhoi, rhoj, alpha, beta);
+                const Vec3 a = momentum::pair(P.m[j], pri, pj / (rhoj * rhoj), sri,
+                                              mirror_wall::reflect(sOverRho2_[j], planes, mask), pi, gW);
+                const Vec3 share = a / double(mirror_wall::planeCount(mask));  // corner images are shared
+                for (int q = 0; q < nPlanes; ++q)
+                    if ((mask >> q) & 1u) wallAcc[q] += share;
             });
         }
         for (int k = 0; k < nPlanes; ++k) wallAcc[k] *= P.m[i];  // now a force, N

@@ -20,14 +20,12 @@
 #include "solver/core/Particles.hpp"
 #include "solver/core/SolverConfig.hpp"
 #include "solver/core/TimeStep.hpp"
+#include "solver/coupling/MirrorWall.hpp"
 #include "solver/fem/RigidSurface.hpp"
 #include "solver/neighbors/CellGrid.hpp"
 
 namespace sabo::solver {
 
-namespace mirror_wall {
-struct Plane;
-}
 
 struct StepInfo {
     std::int64_t step;       // index of the step just taken (1 = first)
@@ -85,6 +83,22 @@ private:
     void drift(double dt);
     void updateNeighbours();
     void buildNeighbourLists();
+    // f(j, mask, xijImage, shift, r2Image, gradW) for each mirror image (across the plane
+    // set `mask`) of a listed neighbour j of i that falls within the kernel support.
+    template <class F>
+    void forEachMirrorImage(std::size_t i, const mirror_wall::Plane* planes, F&& f) const {
+        const std::uint8_t* masks = &imageMask_[i * maxImages];
+        const double R2 = kernel_.support() * kernel_.support();
+        forEachListedNeighbour(i, [&](std::uint32_t j, const Vec3& xij, double) {
+            for (int k = 0; k < imageCount_[i]; ++k) {
+                Vec3 xi, shift;
+                if (!mirror_wall::image(planes, masks[k], xij, xi, shift)) continue;
+                const double ri2 = xi.squaredNorm();
+                if (!(ri2 < R2)) continue;
+                f(j, unsigned(masks[k]), xi, shift, ri2, kernel_.gradW(xi, std::sqrt(ri2)));
+            }
+        });
+    }
     // f(j, xij, r2) for the listed neighbours of i (j = i included), in cell order.
     template <class F>
     void forEachListedNeighbour(std::size_t i, F&& f) const {
