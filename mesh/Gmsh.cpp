@@ -1,5 +1,7 @@
 #include "mesh/Gmsh.hpp"
 
+#include <omp.h>
+
 #include <gmsh.h>
 
 #include <exception>
@@ -36,6 +38,9 @@ std::string lastGmshError() {
 
 GmshSession::GmshSession(bool verbose) : lock_(gmshMutex()) {
     if (sessionDepth() == 0) {
+        // gmsh applies General.NumThreads through omp_set_num_threads, which would leave
+        // the rest of the process (interpolation, the solver) on one thread.
+        ompThreads_ = omp_get_max_threads();
         gmshCall("initialize", [&] {
             gmsh::initialize(0, nullptr, /*readConfigFiles=*/false);
             gmsh::option::setNumber("General.Terminal", verbose ? 1 : 0);
@@ -45,6 +50,7 @@ GmshSession::GmshSession(bool verbose) : lock_(gmshMutex()) {
             gmsh::option::setNumber("Mesh.MaxNumThreads2D", 1);
             gmsh::option::setNumber("Mesh.MaxNumThreads3D", 1);
         });
+        omp_set_num_threads(ompThreads_);
         outermost_ = true;
     }
     ++sessionDepth();
@@ -57,6 +63,7 @@ GmshSession::~GmshSession() {
             gmsh::finalize();
         } catch (...) {  // a destructor must not throw; nothing useful to do
         }
+        omp_set_num_threads(ompThreads_);
     }
 }
 

@@ -28,6 +28,7 @@ public:
 private:
     std::unique_lock<std::recursive_mutex> lock_;
     bool outermost_ = false;
+    int ompThreads_ = 1;  // the process's OpenMP thread count, restored after gmsh calls
 };
 
 // Rethrows whatever gmsh threw from inside a catch block as

@@ -11,6 +11,8 @@
 
 #include <algorithm>
 
+#include <omp.h>
+
 using namespace sabo;
 using namespace sabo::mesh;
 
@@ -126,4 +128,16 @@ TEST_CASE("MSH 4.1 round trip keeps nodes, triangles, parts and volumes", "[mesh
     for (int p = 0; p < static_cast<int>(m.partNames.size()); ++p)
         CHECK(r.enclosedVolume(p) == Approx(m.enclosedVolume(p)).epsilon(1e-12));
     CHECK_THROWS_AS(readMsh(dir / "missing.msh"), InputError);
+}
+
+TEST_CASE("meshing with gmsh leaves the process's OpenMP thread count as it was", "[mesh][gmsh]") {
+    // gmsh applies General.NumThreads = 1 through omp_set_num_threads; the solver and the
+    // interpolation that run after meshing must keep their threads.
+    const int before = omp_get_max_threads();
+    omp_set_num_threads(3);
+    const Heightfield dem = planeDem();
+    SurfaceMesh out;
+    meshStructures({wall({{X0 + 20, Y0 + 50}, {X0 + 40, Y0 + 50}}, 2.5, 2.0)}, dem, 1.0, out);
+    CHECK(omp_get_max_threads() == 3);
+    omp_set_num_threads(before);
 }
