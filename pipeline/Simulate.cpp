@@ -8,11 +8,14 @@
 // rows and snapshots an uninterrupted one would.
 #include "pipeline/Simulate.hpp"
 
+#include "pipeline/FlowProbes.hpp"
+
 #include <csignal>
 #include <cstdio>
 #include <fstream>
 #include <limits>
 #include <memory>
+#include <optional>
 #include <unistd.h>
 
 #include <fmt/format.h>
@@ -138,6 +141,10 @@ int simulate(const CaseFile& cf, const SimulateOptions& o) {
     std::vector<Vec3> impulse(parts, Vec3::Zero());  // on each part since the last probe row, N s
     double probeSince = 0.0;
     std::unique_ptr<io::ProbeFile> probes;
+    // Terrain runs: front chainage, fastest particle, slurry depth at the monitors.
+    std::optional<FlowProbes> flow;
+    if (sc.terrain) flow.emplace(*sc.terrain, sc.config.particle_spacing);
+    const std::vector<std::string> flowColumns = flow ? flow->columns() : std::vector<std::string>{};
     // Energy available to the flow: potential over the case height plus kinetic at the
     // velocity scale (which covers the initial speeds). Walls do no net work, so more
     // than twice that is an instability, not physics.
@@ -154,7 +161,8 @@ int simulate(const CaseFile& cf, const SimulateOptions& o) {
     };
     auto writeProbe = [&](const solver::StepInfo& s, bool instantaneous) {
         io::ProbeRow row{s.time, s.dt, s.step, std::string(solver::toString(s.criterion)),
-                         kineticEnergy(solver.particles()), momentum(solver.particles()), {}};
+                         kineticEnergy(solver.particles()), momentum(solver.particles()), {}, {}};
+        if (flow) row.extras = flow->sample(solver.particles());
         const double span = s.time - probeSince;
         for (std::size_t k = 0; k < parts; ++k)
             row.partForces.push_back(instantaneous || !(span > 0) ? solver.partForces()[k] : Vec3(impulse[k] / span));
@@ -181,12 +189,12 @@ int simulate(const CaseFile& cf, const SimulateOptions& o) {
         probeSince = c.run.at("probe_since").at(0);
         solver.resume(c.state);
         series.resumeAfter(static_cast<std::size_t>(sched.at(3)));
-        probes = std::make_unique<io::ProbeFile>(dir / "probes.csv", solver.partNames(), c.state.step);
+        probes = std::make_unique<io::ProbeFile>(dir / "probes.csv", solver.partNames(), c.state.step, flowColumns);
         spdlog::info("simulate: resuming {} at t = {} s, step {} ({} snapshots so far)", resumeFrom.string(),
                      solver.time(), solver.stepCount(), series.snapshots().size());
     } else {
         solver.initialize();
-        probes = std::make_unique<io::ProbeFile>(dir / "probes.csv", solver.partNames());
+        probes = std::make_unique<io::ProbeFile>(dir / "probes.csv", solver.partNames(), -1, flowColumns);
         const solver::StepInfo start{0, 0.0, 0.0, solver::StepCriterion::Cfl};
         writeProbe(start, true);
         probeRows.advance(0.0);

@@ -4,6 +4,7 @@
 // is at least 10 x the case's velocity scale, meshes and their groups exist, fluid and
 // walls do not overlap). Errors are sabo::InputError naming the file, the key and the
 // value, e.g. "case.toml: material[0].c0 = 5: below 10 x velocity scale ...".
+#include <array>
 #include <filesystem>
 #include <functional>
 #include <optional>
@@ -53,6 +54,14 @@ struct TerrainRun {
         std::vector<double> radii;          // m
     };
     std::vector<Grains> sediments;
+    // Flow probes (local coordinates): the centreline, source head first, and monitors
+    // with the ground elevation under them.
+    std::vector<std::array<double, 2>> thalweg;
+    struct Monitor {
+        std::string name;
+        double x = 0, y = 0, ground = 0;  // m
+    };
+    std::vector<Monitor> monitors;
 };
 
 struct SimulationInputs {

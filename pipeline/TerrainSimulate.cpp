@@ -88,6 +88,11 @@ void readTerrainCase(const CaseFile& cf, const SimulationInputs& in, SimulationC
     run.originY = tc.origin.y;
     run.crsName = tc.dem.crs().name();
     run.crsWkt = tc.dem.crs().wkt();
+    if (auto c = tc.zones.withRole(ZoneRole::Centreline); !c.empty())
+        for (Vec2 p : c.front()->line) run.thalweg.push_back({p.x - tc.origin.x, p.y - tc.origin.y});
+    for (const Zone* z : tc.zones.withRole(ZoneRole::Monitor))
+        run.monitors.push_back({z->name, z->point.x - tc.origin.x, z->point.y - tc.origin.y,
+                                tc.dem.ground(z->point.x, z->point.y).value_or(NAN)});
 
     // Walls: one rigid part per mesh part, normals as build-terrain wrote them (terrain
     // up, closed structures outwards: the fluid side in both cases).

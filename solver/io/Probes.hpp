@@ -25,19 +25,22 @@ struct ProbeRow {
     double kineticEnergy = 0.0;
     Vec3 momentum = Vec3::Zero();
     std::vector<Vec3> partForces;
+    std::vector<double> extras;  // one per extra column, in the order given to ProbeFile
 };
 
 class ProbeFile {
 public:
     // Fresh: writes the header. keepUpToStep >= 0: continues an existing file, keeping the
     // header and the rows with step <= keepUpToStep (later rows came after the checkpoint).
+    // extraColumns: further named columns after the part forces (e.g. flow probes of a
+    // terrain run: front chainage, depth at monitors), filled from ProbeRow::extras.
     ProbeFile(const std::filesystem::path& file, const std::vector<std::string>& partNames,
-              std::int64_t keepUpToStep = -1);
+              std::int64_t keepUpToStep = -1, const std::vector<std::string>& extraColumns = {});
     void write(const ProbeRow& row);  // flushed at once
 
 private:
     std::filesystem::path file_;
-    std::size_t parts_;
+    std::size_t parts_, extras_;
     std::ofstream out_;
 };
 

@@ -152,6 +152,39 @@ TEST_CASE("simulate runs the slurry of a terrain case over build-terrain's walls
         std::string header;
         std::getline(is, header);
         CHECK_THAT(header, Catch::Contains("check_dam") && Catch::Contains("building_1") && Catch::Contains("terrain"));
+        // Flow probes: the front moves down the thalweg (chainage from the source head
+        // grows), the flow speeds up from rest, MP (below the source) gets a depth column.
+        std::vector<std::string> cols;
+        for (std::size_t a = 0, b; a <= header.size(); a = b + 1) {
+            b = std::min(header.find(',', a), header.size());
+            cols.push_back(header.substr(a, b - a));
+        }
+        auto col = [&](const std::string& name) {
+            const auto it = std::find(cols.begin(), cols.end(), name);
+            REQUIRE(it != cols.end());
+            return static_cast<std::size_t>(it - cols.begin());
+        };
+        const std::size_t front = col("front_chainage_m"), speed = col("max_speed_m_s");
+        col("MP_flow_depth_m");
+        std::vector<std::vector<double>> rows;
+        for (std::string line; std::getline(is, line);) {
+            std::vector<double> r;
+            for (std::size_t a = 0, b; a <= line.size(); a = b + 1) {
+                b = std::min(line.find(',', a), line.size());
+                const std::string cell = line.substr(a, b - a);
+                r.push_back(cell.empty() || std::isalpha(static_cast<unsigned char>(cell[0])) ? NAN : std::stod(cell));
+            }
+            rows.push_back(r);
+        }
+        REQUIRE(rows.size() >= 2);
+        INFO("front " << rows.front()[front] << " -> " << rows.back()[front] << " m, max speed "
+                      << rows.front()[speed] << " -> " << rows.back()[speed] << " m/s");
+        CHECK(rows.front()[speed] == 0.0);
+        CHECK(rows.back()[speed] > 0.5);
+        CHECK(rows.back()[front] > rows.front()[front]);
+        // The seeded source sits on the first ~60 m of the 280 m thalweg.
+        CHECK(rows.front()[front] > 0);
+        CHECK(rows.front()[front] < 80);
     }
 
     // The no_dam scenario: its own folder, no check dam among the walls, its `set` applied.
