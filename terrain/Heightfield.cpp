@@ -19,45 +19,46 @@ Heightfield::Heightfield(const GridSpec& grid, Crs crs)
     : grid_(grid), crs_(std::move(crs)),
       z_(static_cast<std::size_t>(grid.nx) * grid.ny, std::numeric_limits<float>::quiet_NaN()) {}
 
+GridSpec::Stencil GridSpec::bilinear(double x, double y) const {
+    // Continuous centre coordinates (centres at integers), clamped to the centre box.
+    const double u = std::clamp((x - xmin) / cell - 0.5, 0.0, std::max(0, nx - 1) * 1.0);
+    const double v = std::clamp((ymax - y) / cell - 0.5, 0.0, std::max(0, ny - 1) * 1.0);
+    const int i0 = std::clamp(static_cast<int>(std::floor(u)), 0, std::max(0, nx - 2));
+    const int j0 = std::clamp(static_cast<int>(std::floor(v)), 0, std::max(0, ny - 2));
+    const int i1 = std::min(i0 + 1, nx - 1), j1 = std::min(j0 + 1, ny - 1);
+    const double fu = std::clamp(u - i0, 0.0, 1.0), fv = std::clamp(v - j0, 0.0, 1.0);
+    return {{i0, i1, i0, i1}, {j0, j0, j1, j1}, {(1 - fu) * (1 - fv), fu * (1 - fv), (1 - fu) * fv, fu * fv}};
+}
+
+bool GridSpec::contains(double x, double y) const {
+    const double eps = 1e-9 * cell;
+    return nx > 0 && ny > 0 && x >= xmin - eps && x <= xmax() + eps && y >= ymin() - eps && y <= ymax + eps;
+}
+
 std::optional<double> Heightfield::sample(double x, double y) const {
-    // Continuous cell coordinates with centres at integers.
+    // Only between cell centres, and only where all four are valid.
     const double u = (x - grid_.xmin) / grid_.cell - 0.5;
     const double v = (grid_.ymax - y) / grid_.cell - 0.5;
-    if (u < -1e-9 || v < -1e-9 || u > grid_.nx - 1 + 1e-9 || v > grid_.ny - 1 + 1e-9)
-        return std::nullopt;
-    int i0 = std::clamp(static_cast<int>(std::floor(u)), 0, std::max(0, grid_.nx - 2));
-    int j0 = std::clamp(static_cast<int>(std::floor(v)), 0, std::max(0, grid_.ny - 2));
-    const int i1 = std::min(i0 + 1, grid_.nx - 1), j1 = std::min(j0 + 1, grid_.ny - 1);
-    const double fu = std::clamp(u - i0, 0.0, 1.0), fv = std::clamp(v - j0, 0.0, 1.0);
-    const double z00 = at(i0, j0), z10 = at(i1, j0), z01 = at(i0, j1), z11 = at(i1, j1);
-    if (std::isnan(z00) || std::isnan(z10) || std::isnan(z01) || std::isnan(z11))
-        return std::nullopt;
-    return (1 - fv) * ((1 - fu) * z00 + fu * z10) + fv * ((1 - fu) * z01 + fu * z11);
+    if (u < -1e-9 || v < -1e-9 || u > grid_.nx - 1 + 1e-9 || v > grid_.ny - 1 + 1e-9) return std::nullopt;
+    const GridSpec::Stencil st = grid_.bilinear(x, y);
+    double z = 0;
+    for (int c = 0; c < 4; ++c) {
+        const float zc = at(st.i[c], st.j[c]);
+        if (std::isnan(zc)) return std::nullopt;
+        z += st.w[c] * zc;
+    }
+    return z;
 }
 
 std::optional<double> Heightfield::ground(double x, double y) const {
-    const Vec2 p{x, y};
-    const Heightfield& dem = *this;
-    const GridSpec& g = dem.grid();
-    const double eps = 1e-9 * g.cell;
-    if (g.nx < 1 || g.ny < 1 || p.x < g.xmin - eps || p.x > g.xmax() + eps || p.y < g.ymin() - eps ||
-        p.y > g.ymax + eps)
-        return std::nullopt;
-    // Continuous centre coordinates (centres at integers), clamped to the centre box.
-    const double u = std::clamp((p.x - g.xmin) / g.cell - 0.5, 0.0, g.nx - 1.0);
-    const double v = std::clamp((g.ymax - p.y) / g.cell - 0.5, 0.0, g.ny - 1.0);
-    const int i0 = std::clamp(static_cast<int>(std::floor(u)), 0, std::max(0, g.nx - 2));
-    const int j0 = std::clamp(static_cast<int>(std::floor(v)), 0, std::max(0, g.ny - 2));
-    const int i1 = std::min(i0 + 1, g.nx - 1), j1 = std::min(j0 + 1, g.ny - 1);
-    const double fu = std::clamp(u - i0, 0.0, 1.0), fv = std::clamp(v - j0, 0.0, 1.0);
-    const int is[4] = {i0, i1, i0, i1}, js[4] = {j0, j0, j1, j1};
-    const double w[4] = {(1 - fu) * (1 - fv), fu * (1 - fv), (1 - fu) * fv, fu * fv};
+    if (!grid_.contains(x, y)) return std::nullopt;
+    const GridSpec::Stencil st = grid_.bilinear(x, y);
     double sw = 0, swz = 0;
     for (int c = 0; c < 4; ++c) {
-        const float z = dem.at(is[c], js[c]);
-        if (w[c] <= 0 || std::isnan(z)) continue;
-        sw += w[c];
-        swz += w[c] * z;
+        const float z = at(st.i[c], st.j[c]);
+        if (st.w[c] <= 0 || std::isnan(z)) continue;
+        sw += st.w[c];
+        swz += st.w[c] * z;
     }
     // A nodata centre at the same index as a valid one (nx or ny == 1) counts once
     // per occurrence in both sums, so the ratio is unaffected.

@@ -26,6 +26,16 @@ struct GridSpec {
     double centreY(int j) const { return ymax - (j + 0.5) * cell; }
     // Smallest grid of `cell` that covers the box, snapped to multiples of cell.
     static GridSpec covering(const BoundingBox& box, double cell);
+
+    // The four cell centres around (x, y) and their bilinear weights, with (x, y)
+    // clamped into the box of the centres (so the outer half cell takes the edge
+    // values). Shared by sampling, the ground surface and particle deposits.
+    struct Stencil {
+        int i[4], j[4];
+        double w[4];
+    };
+    Stencil bilinear(double x, double y) const;
+    bool contains(double x, double y) const;  // inside the grid's extent (closed, round-off tolerant)
 };
 
 class Heightfield {

@@ -18,24 +18,16 @@ Deposit depositFromParticles(const Heightfield& dem, const DepositParticles& par
     for (std::size_t k = 0; k < particles.position.size(); ++k) {
         const Vec2 p = particles.position[k];
         const double v = particles.volume[k];
-        // Continuous centre coordinates, clamped into the centre box (edge cells take it all).
-        const double u = std::clamp((p.x - g.xmin) / g.cell - 0.5, 0.0, g.nx - 1.0);
-        const double w = std::clamp((g.ymax - p.y) / g.cell - 0.5, 0.0, g.ny - 1.0);
-        const bool outside = p.x < g.xmin || p.x > g.xmax() || p.y < g.ymin() || p.y > g.ymax;
-        const int i0 = std::min(static_cast<int>(u), std::max(0, g.nx - 2)), j0 = std::min(static_cast<int>(w), std::max(0, g.ny - 2));
-        const int i1 = std::min(i0 + 1, g.nx - 1), j1 = std::min(j0 + 1, g.ny - 1);
-        const double fu = u - i0, fw = w - j0;
-        const int is[4] = {i0, i1, i0, i1}, js[4] = {j0, j0, j1, j1};
-        const double wt[4] = {(1 - fu) * (1 - fw), fu * (1 - fw), (1 - fu) * fw, fu * fw};
+        const GridSpec::Stencil st = g.bilinear(p.x, p.y);
         double sum = 0;
         for (int c = 0; c < 4; ++c)
-            if (wt[c] > 0 && dem.valid(is[c], js[c])) sum += wt[c];
-        if (outside || sum <= 1e-12) {
+            if (st.w[c] > 0 && dem.valid(st.i[c], st.j[c])) sum += st.w[c];
+        if (!g.contains(p.x, p.y) || sum <= 1e-12) {
             out.offTerrainVolume += v;
             continue;
         }
         for (int c = 0; c < 4; ++c)
-            if (wt[c] > 0 && dem.valid(is[c], js[c])) at(is[c], js[c]) += v * wt[c] / sum;
+            if (st.w[c] > 0 && dem.valid(st.i[c], st.j[c])) at(st.i[c], st.j[c]) += v * st.w[c] / sum;
     }
 
     const double area = g.cell * g.cell;
