@@ -92,13 +92,6 @@ json clipStructuresToTerrain(ZoneSet& zones, const Heightfield& dem) {
     return out;
 }
 
-std::vector<ContourLine> previewContours(const std::vector<Contour>& contours) {
-    std::vector<ContourLine> out;
-    out.reserve(contours.size());
-    for (const auto& c : contours) out.push_back({c.level, c.points});
-    return out;
-}
-
 }  // namespace
 
 void buildTerrain(const CaseFile& cf, const BuildTerrainOptions& options) {
@@ -244,8 +237,7 @@ void buildTerrain(const CaseFile& cf, const BuildTerrainOptions& options) {
 
     // 6. Preview picture.
     spdlog::info("[6/7] preview: terrain/preview.png");
-    const auto previewContourLines = previewContours(contours);
-    PreviewInput preview{&dem, &shade, &previewContourLines, &zones,
+    PreviewInput preview{&dem, &shade, &contours, &zones,
                          fmt::format("{} — terrain, zones and structures", cf.string("case.name")), interval};
     renderPreview(preview, terrainDir / "preview.png");
     timings["preview_s"] = step.lap();

@@ -14,12 +14,10 @@
 
 namespace sabo {
 
-using ContourLine = Contour;  // {level, points} in the DEM's CRS (terrain/Contours.hpp)
-
 struct PreviewInput {
     const Heightfield* dem = nullptr;
     const Heightfield* hillshade = nullptr;  // 0..255 (0 or NaN = nodata), same grid as dem
-    const std::vector<ContourLine>* contours = nullptr;  // may be null: no contours
+    const std::vector<Contour>* contours = nullptr;  // may be null: no contours
     const ZoneSet* zones = nullptr;                      // may be null: terrain only
     std::string title;
     double contourInterval = 0;  // m; every 5th contour is an index contour

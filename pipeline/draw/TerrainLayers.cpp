@@ -48,7 +48,7 @@ bool isIndexContour(double level, double interval) {
 namespace {
 
 // Labels an index contour where it is longest, rotated along the line and upright.
-void labelContour(cairo_t* cr, const MapView& view, const ContourLine& c) {
+void labelContour(cairo_t* cr, const MapView& view, const Contour& c) {
     std::vector<Vec2> pts;
     for (Vec2 p : c.points) pts.push_back(view.px(p));
     const double len = polylineLength(pts);
@@ -74,11 +74,11 @@ void labelContour(cairo_t* cr, const MapView& view, const ContourLine& c) {
 
 }  // namespace
 
-void drawContours(cairo_t* cr, const std::vector<ContourLine>& contours, double interval, const MapView& view) {
+void drawContours(cairo_t* cr, const std::vector<Contour>& contours, double interval, const MapView& view) {
     cairo_save(cr);
     view.clipToFrame();
     cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
-    for (const ContourLine& c : contours) {
+    for (const Contour& c : contours) {
         const bool index = isIndexContour(c.level, interval);
         cairo_new_path(cr);
         view.path(c.points, false);
@@ -86,7 +86,7 @@ void drawContours(cairo_t* cr, const std::vector<ContourLine>& contours, double 
         cairo_set_line_width(cr, index ? 1.4 : 0.6);
         cairo_stroke(cr);
     }
-    for (const ContourLine& c : contours)
+    for (const Contour& c : contours)
         if (isIndexContour(c.level, interval)) labelContour(cr, view, c);
     cairo_restore(cr);
 }

@@ -9,6 +9,6 @@ void drawHillshade(cairo_t* cr, const Heightfield& hillshade, const MapView& vie
 // True for every 5th contour level (an index contour).
 bool isIndexContour(double level, double interval);
 // Contours, index contours bolder and labelled where they are longest.
-void drawContours(cairo_t* cr, const std::vector<ContourLine>& contours, double interval, const MapView& view);
+void drawContours(cairo_t* cr, const std::vector<Contour>& contours, double interval, const MapView& view);
 
 }  // namespace sabo::draw

@@ -1,6 +1,7 @@
 // The build-terrain preview PNG: size, and that things are drawn where they are on the
 // ground (a north-up map: a flipped axis moves the source tint into grey terrain).
 #include "TestSupport.hpp"
+#include "SyntheticDem.hpp"
 #include "YohutagawaData.hpp"
 #include "pipeline/Preview.hpp"
 #include "terrain/Derivatives.hpp"
@@ -68,12 +69,7 @@ Zone polygon(const std::string& name, ZoneRole role, double x0, double y0, doubl
 
 TEST_CASE("preview draws the source where it is and the hillshade north-up", "[preview]") {
     // 400 m x 300 m on 2 m cells; hillshade dark in the northern half, bright in the south.
-    GridSpec g;
-    g.xmin = X0;
-    g.ymax = Y0 + 300;
-    g.cell = 2;
-    g.nx = 200;
-    g.ny = 150;
+    const GridSpec g = test::grid(X0, Y0 + 300, 2, 200, 150);
     const Crs crs = Crs::fromUserInput("EPSG:32652");
     Heightfield dem(g, crs), shade(g, crs);
     for (int j = 0; j < g.ny; ++j)
@@ -143,11 +139,7 @@ TEST_CASE("preview draws the source where it is and the hillshade north-up", "[p
 }
 
 TEST_CASE("preview rejects a hillshade on another grid and leaves no file on failure", "[preview]") {
-    GridSpec g;
-    g.xmin = X0;
-    g.ymax = Y0 + 100;
-    g.cell = 2;
-    g.nx = g.ny = 50;
+    const GridSpec g = test::grid(X0, Y0 + 100, 2, 50, 50);
     Heightfield dem(g, Crs::fromUserInput("EPSG:32652"));
     GridSpec other = g;
     other.cell = 4;
