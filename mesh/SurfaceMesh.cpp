@@ -117,4 +117,25 @@ void SurfaceMesh::append(const SurfaceMesh& other) {
     }
 }
 
+SurfaceMesh SurfaceMesh::extractPart(int part) const {
+    SurfaceMesh out;
+    const int q = out.addPart(partNames.at(static_cast<std::size_t>(part)));
+    std::vector<int> renumber(nodes.size(), -1);
+    for (std::size_t t = 0; t < triangles.size(); ++t) {
+        if (trianglePart[t] != part) continue;
+        std::array<int, 3> tri{};
+        for (int c = 0; c < 3; ++c) {
+            int& r = renumber[triangles[t][c]];
+            if (r < 0) {
+                r = static_cast<int>(out.nodes.size());
+                out.nodes.push_back(nodes[triangles[t][c]]);
+            }
+            tri[c] = r;
+        }
+        out.triangles.push_back(tri);
+        out.trianglePart.push_back(q);
+    }
+    return out;
+}
+
 }  // namespace sabo::mesh

@@ -39,6 +39,9 @@ struct SurfaceMesh {
     std::array<double, 3> normal(std::size_t t) const;
     // Appends all parts of `other`; throws std::invalid_argument on a clash of part names.
     void append(const SurfaceMesh& other);
+    // A mesh of this one's part `part` alone (same name), with only the nodes it uses,
+    // renumbered in order of first use.
+    SurfaceMesh extractPart(int part) const;
 };
 
 // MSH 4.1 through gmsh (Mesh.MshFileVersion 4.1): one discrete surface per

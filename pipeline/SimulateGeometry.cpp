@@ -73,24 +73,12 @@ TriangleSurface closedCylinder(const Vec3& base, char axis, double radius, doubl
 }
 
 TriangleSurface meshPart(const mesh::SurfaceMesh& m, int part, const std::string& name, const std::string& where) {
+    const mesh::SurfaceMesh one = m.extractPart(part);
     TriangleSurface s;
     s.partNames = {name};
-    std::vector<int> renumber(m.nodes.size(), -1);
-    for (std::size_t t = 0; t < m.triangles.size(); ++t) {
-        if (m.trianglePart[t] != part) continue;
-        std::array<int, 3> tri{};
-        for (int c = 0; c < 3; ++c) {
-            int& r = renumber[m.triangles[t][c]];
-            if (r < 0) {
-                r = static_cast<int>(s.nodes.size());
-                const auto& n = m.nodes[m.triangles[t][c]];
-                s.nodes.emplace_back(n[0], n[1], n[2]);
-            }
-            tri[c] = r;
-        }
-        s.triangles.push_back(tri);
-        s.part.push_back(0);
-    }
+    for (const auto& n : one.nodes) s.nodes.emplace_back(n[0], n[1], n[2]);
+    s.triangles = one.triangles;
+    s.part.assign(one.triangles.size(), 0);
     s.validate(where);
     return s;
 }

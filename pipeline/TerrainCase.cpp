@@ -1,5 +1,6 @@
 #include "pipeline/TerrainCase.hpp"
 
+#include "pipeline/SimulateGeometry.hpp"
 #include "solver/fem/RigidSurface.hpp"
 #include "terrain/Error.hpp"
 #include "terrain/Raster.hpp"
@@ -41,18 +42,6 @@ std::size_t lowerInside(mesh::SurfaceMesh& walls, int terrainPart, const Zone& z
         }
     }
     return n;
-}
-
-solver::TriangleSurface terrainSurface(const mesh::SurfaceMesh& walls, int terrainPart) {
-    solver::TriangleSurface s;
-    s.partNames = {"terrain"};
-    for (const auto& n : walls.nodes) s.nodes.emplace_back(n[0], n[1], n[2]);
-    for (std::size_t t = 0; t < walls.triangles.size(); ++t)
-        if (walls.trianglePart[t] == terrainPart) {
-            s.triangles.push_back(walls.triangles[t]);
-            s.part.push_back(0);
-        }
-    return s;
 }
 
 // Signed distance to a surface's nearest part within `radius` (radius when none is closer).
@@ -127,28 +116,12 @@ TerrainCase loadTerrainCase(const fs::path& buildDir, const TerrainCaseOptions& 
             throw InputError(fmt::format("scenario removes structure '{}', but {} has none of that name (it has: {})",
                                          name, (buildDir / "mesh" / "structures.msh").string(),
                                          fmt::join(structures.partNames, ", ")));
-    mesh::SurfaceMesh kept;
     for (int p = 0; p < static_cast<int>(structures.partNames.size()); ++p) {
         const auto& name = structures.partNames[p];
         if (std::find(o.removeStructures.begin(), o.removeStructures.end(), name) != o.removeStructures.end()) continue;
-        mesh::SurfaceMesh one;
-        const int q = one.addPart(name);
-        std::vector<int> renumber(structures.nodes.size(), -1);
-        for (std::size_t t = 0; t < structures.triangles.size(); ++t) {
-            if (structures.trianglePart[t] != p) continue;
-            std::array<int, 3> tri{};
-            for (int c = 0; c < 3; ++c) {
-                int& r = renumber[structures.triangles[t][c]];
-                if (r < 0) r = static_cast<int>(one.nodes.size()), one.nodes.push_back(structures.nodes[structures.triangles[t][c]]);
-                tri[c] = r;
-            }
-            one.triangles.push_back(tri);
-            one.trianglePart.push_back(q);
-        }
-        kept.append(one);
+        tc.walls.append(structures.extractPart(p));
         tc.structures.push_back(name);
     }
-    tc.walls.append(kept);
     shift(tc.walls, tc.origin);
     const int terrainPart = tc.walls.partIndex("terrain");
     if (terrainPart < 0) throw InputError((buildDir / "mesh" / "terrain.msh").string() + ": no physical group 'terrain'");
@@ -158,7 +131,7 @@ TerrainCase loadTerrainCase(const fs::path& buildDir, const TerrainCaseOptions& 
     const std::string where = fmt::format("{}: feature '{}'", tc.zones.source, source.name);
     tc.slurry = seeding::fillSource(local, localRings(source, tc.origin), source.number("volume_m3"),
                                     o.particleSpacing, o.sourceFill, where);
-    const solver::RigidSurface ground(terrainSurface(tc.walls, terrainPart), 2 * o.particleSpacing, where);
+    const solver::RigidSurface ground(meshPart(tc.walls, terrainPart, "terrain", where), 2 * o.particleSpacing, where);
     const double lifted = liftClearOf(tc.slurry.positions, distanceTo(ground), 0.5 * o.particleSpacing);
     spdlog::info("  {}: {} SPH particles at {} m ({} rule), {:.1f} m3 of {:.1f} m3, mean depth {:.2f} m, "
                  "columns lifted up to {:.3f} m to clear the mesh",
@@ -179,7 +152,7 @@ TerrainCase loadTerrainCase(const fs::path& buildDir, const TerrainCaseOptions& 
         SeededSediment s;
         s.zone = z->name;
         s.loweredNodes = lowerInside(tc.walls, terrainPart, *z, tc.origin, d);
-        const solver::RigidSurface bedrock(terrainSurface(tc.walls, terrainPart), 4 * o.grainSpacing, zw);
+        const solver::RigidSurface bedrock(meshPart(tc.walls, terrainPart, "terrain", zw), 4 * o.grainSpacing, zw);
         s.bed = seeding::seedSediment(local, rings, sp, zw, distanceTo(bedrock));
         spdlog::info("  {}: bed lowered {:.2f} m at {} mesh nodes; {} grains at {} m, {:.1f} m3 solid of {:.1f} m3 "
                      "(porosity {}), largest lift {:.2f} m",

@@ -1,5 +1,6 @@
 // Setting up a terrain case from build-terrain's outputs: seeded volumes, the bed lowered
 // under the sediment, nothing inside a wall, local coordinates, scenarios.
+#include "pipeline/SimulateGeometry.hpp"
 #include "pipeline/TerrainCase.hpp"
 #include "solver/fem/RigidSurface.hpp"
 #include "terrain/Error.hpp"
@@ -24,16 +25,6 @@ std::filesystem::path buildSynthetic(const ScratchDir& dir) {
     INFO(run.output);
     REQUIRE(run.exitCode == 0);
     return dir / "out";
-}
-
-solver::TriangleSurface partSurface(const mesh::SurfaceMesh& m, const std::string& name) {
-    solver::TriangleSurface s;
-    s.partNames = {name};
-    for (const auto& n : m.nodes) s.nodes.emplace_back(n[0], n[1], n[2]);
-    const int p = m.partIndex(name);
-    for (std::size_t t = 0; t < m.triangles.size(); ++t)
-        if (m.trianglePart[t] == p) s.triangles.push_back(m.triangles[t]), s.part.push_back(0);
-    return s;
 }
 
 }  // namespace
@@ -73,7 +64,7 @@ TEST_CASE("a terrain case seeds the zones' volumes clear of the walls, in local 
         for (std::size_t t = 0; t < raw.triangles.size(); ++t) rawDown += raw.normal(t)[2] <= 0;
         CHECK(rawDown == 0);
     }
-    const solver::RigidSurface terrain(partSurface(tc.walls, "terrain"), 5.0);
+    const solver::RigidSurface terrain(meshPart(tc.walls, tc.walls.partIndex("terrain"), "terrain", "test"), 5.0);
     auto clearance = [&](const std::array<double, 3>& c, double radius) {
         double best = radius;
         terrain.forEachPartHit(solver::Vec3(c[0], c[1], c[2]), radius,
