@@ -1,6 +1,7 @@
 // Clipping structure footprints to the DEM's valid area.
 #include "mesh/DemSurface.hpp"
 #include "mesh/TerrainClip.hpp"
+#include "SyntheticDem.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -13,16 +14,7 @@ namespace {
 
 // A 40 x 30 grid of 1 m cells at (0..40, 0..30), all valid, z = x.
 Heightfield plane() {
-    GridSpec g;
-    g.xmin = 0;
-    g.ymax = 30;
-    g.cell = 1;
-    g.nx = 40;
-    g.ny = 30;
-    Heightfield h(g, Crs{});
-    for (int j = 0; j < g.ny; ++j)
-        for (int i = 0; i < g.nx; ++i) h.at(i, j) = static_cast<float>(g.centreX(i));
-    return h;
+    return test::functionDem(test::grid(0, 30, 1, 40, 30), [](double x, double) { return x; });
 }
 
 }  // namespace

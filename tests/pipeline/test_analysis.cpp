@@ -6,6 +6,7 @@
 #include "pipeline/analysis/Erosion.hpp"
 #include "pipeline/analysis/FrontTracker.hpp"
 #include "pipeline/analysis/Takahashi.hpp"
+#include "SyntheticDem.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -19,14 +20,7 @@ namespace {
 
 // A flat valid DEM of 1 m cells over [0, n] x [0, n].
 Heightfield flatDem(int n, double cell = 1.0) {
-    GridSpec g;
-    g.xmin = 0;
-    g.ymax = n * cell;
-    g.cell = cell;
-    g.nx = g.ny = n;
-    Heightfield dem(g, Crs{});
-    for (float& z : dem.values()) z = 10.0f;
-    return dem;
+    return test::functionDem(0, n * cell, cell, n, [](double, double) { return 10.0; });
 }
 
 Zone polygonZone(const std::string& name, Ring ring) {

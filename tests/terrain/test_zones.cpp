@@ -2,6 +2,7 @@
 // along the centreline, and the GeoPackage round trip.
 #include "TestSupport.hpp"
 #include "YohutagawaData.hpp"
+#include "SyntheticDem.hpp"
 #include "terrain/Error.hpp"
 #include "terrain/Interpolate.hpp"
 #include "terrain/PointCloud.hpp"
@@ -96,16 +97,8 @@ std::map<std::string, std::string> validFeatures() {
 // every cell-centre value is exact in float, and bilinear interpolation of a plane is exact.
 constexpr double kGx = 0.25, kGy = 0.125;
 Heightfield planarDem() {
-    GridSpec g;
-    g.xmin = X0;
-    g.ymax = Y0 + 400;
-    g.cell = 4;
-    g.nx = g.ny = 100;
-    Heightfield dem(g, Crs::fromUserInput("EPSG:32652"));
-    for (int j = 0; j < g.ny; ++j)
-        for (int i = 0; i < g.nx; ++i)
-            dem.at(i, j) = static_cast<float>(256 + kGx * (g.centreX(i) - X0) + kGy * (g.centreY(j) - Y0));
-    return dem;
+    return test::functionDem(X0, Y0 + 400, 4, 100, [](double x, double y) { return 256 + kGx * (x - X0) + kGy * (y - Y0); },
+                             Crs::fromUserInput("EPSG:32652"));
 }
 
 const Crs& utm52() {
