@@ -1,6 +1,5 @@
 #include "mesh/Structures.hpp"
 
-#include "mesh/DemSurface.hpp"
 #include "mesh/Footprint.hpp"
 #include "mesh/Gmsh.hpp"
 #include "mesh/GmshMeshData.hpp"
@@ -28,18 +27,6 @@ struct Prism {
     throw InputError(fmt::format("structure '{}': {}", s.name, what));
 }
 
-// Points every `step` along a polyline, each vertex included.
-std::vector<Vec2> densify(const std::vector<Vec2>& line, bool closed, double step) {
-    std::vector<Vec2> out;
-    const std::size_t n = line.size(), edges = closed ? n : n - 1;
-    for (std::size_t i = 0; i < edges; ++i) {
-        const auto seg = resamplePolyline({line[i], line[(i + 1) % n]}, step);
-        out.insert(out.end(), seg.begin(), seg.end());
-    }
-    if (n == 1) out.push_back(line.front());
-    return out;
-}
-
 struct GroundRange {
     double lo = INFINITY, hi = -INFINITY;
     void add(double z) { lo = std::min(lo, z); hi = std::max(hi, z); }
@@ -48,9 +35,9 @@ struct GroundRange {
 // Ground levels under a footprint; fails if any of it is off the valid DEM.
 GroundRange groundUnder(const StructureSpec& s, const Heightfield& dem, const Ring& footprint) {
     GroundRange r;
-    for (const Vec2& p : densify(footprint, true, dem.cell() / 8)) {
-        const auto z = groundElevation(dem, p);
-        if (!inValidCell(dem, p) || !z)
+    for (const Vec2& p : densifyPolyline(footprint, true, dem.cell() / 8)) {
+        const auto z = dem.ground(p.x, p.y);
+        if (!dem.inValidCell(p.x, p.y) || !z)
             fail(s, fmt::format("footprint point ({:.2f}, {:.2f}) lies outside the DEM's valid area", p.x, p.y));
         r.add(*z);
     }
@@ -83,7 +70,7 @@ Prism planWall(const StructureSpec& s, const Heightfield& dem) {
     }
     groundUnder(s, dem, p.footprint);  // the whole footprint must be on the DEM
     GroundRange crest;
-    for (const Vec2& q : densify(s.crestLine, false, dem.cell() / 8)) crest.add(*groundElevation(dem, q));
+    for (const Vec2& q : densifyPolyline(s.crestLine, false, dem.cell() / 8)) crest.add(*dem.ground(q.x, q.y));
     p.baseZ = crest.lo;
     p.topZ = crest.lo + s.height;
     return p;

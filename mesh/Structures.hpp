@@ -27,7 +27,7 @@ struct StructureSolid {
     double volume = 0;           // m3, of the OCC solid
 };
 
-// Levels, with ground = groundElevation (DemSurface.hpp):
+// Levels, with ground = Heightfield::ground:
 //  Wall:  footprint = wallFootprint(crestLine, thickness) (flat ends, mitred
 //         joints); base = lowest ground on the crest line (sampled every
 //         cell/8 and at its vertices); crest = base + height.

@@ -61,8 +61,10 @@ std::optional<ClippedFootprint> clipToValidArea(const Ring& footprint, const Hei
     if (!best) return std::nullopt;
 
     ClippedFootprint out;
+    // The solids are extruded from outer rings only: a piece around a nodata hole keeps
+    // its outer ring, and its area is that ring's, so the figures describe the solid.
     out.ring = fromOgrRing(*best->getExteriorRing());
-    out.keptArea = best->get_Area();
+    out.keptArea = signedArea(out.ring);
     out.lostArea = shape->get_Area() - out.keptArea;
     out.pieces = pieces;
     return out;

@@ -1,6 +1,5 @@
 #include "mesh/TerrainMesh.hpp"
 
-#include "mesh/DemSurface.hpp"
 #include "mesh/Gmsh.hpp"
 #include "mesh/GmshMeshData.hpp"
 #include "mesh/PolylineDistance.hpp"
@@ -111,7 +110,7 @@ SurfaceMesh meshTerrain(const Heightfield& dem, const TerrainMeshOptions& option
     for (auto& n : mesh.nodes) {
         n[0] += origin.x;
         n[1] += origin.y;
-        const auto z = groundElevation(dem, {n[0], n[1]});
+        const auto z = dem.ground(n[0], n[1]);
         if (!z) throw std::logic_error(fmt::format("meshTerrain: node ({}, {}) has no ground elevation", n[0], n[1]));
         n[2] = *z;
     }

@@ -5,7 +5,7 @@
 // midpoints), (2) gmsh plane surfaces from the outline, in coordinates local to
 // the grid's south-west corner (projected coordinates are ~1e6 m, which would
 // cost the 2D mesher precision), (3) 2D Delaunay mesh with a size field graded
-// away from the flow path, (4) z of every node from groundElevation (equals
+// away from the flow path, (4) z of every node from Heightfield::ground (equals
 // Heightfield::sample wherever that is defined; normalised bilinear in the outer
 // half-cell band), (5) triangles turned counter-clockwise seen from above.
 #include "mesh/SurfaceMesh.hpp"

@@ -58,4 +58,16 @@ Ring openRing(Ring ring) {
     return ring;
 }
 
+std::vector<Vec2> densifyPolyline(const std::vector<Vec2>& line, bool closed, double step) {
+    std::vector<Vec2> out;
+    const std::size_t n = line.size();
+    if (n == 1) return line;
+    const std::size_t edges = closed ? n : n - 1;
+    for (std::size_t i = 0; i < edges; ++i) {
+        const auto seg = resamplePolyline({line[i], line[(i + 1) % n]}, step);
+        out.insert(out.end(), seg.begin(), seg.end());
+    }
+    return out;
+}
+
 }  // namespace sabo

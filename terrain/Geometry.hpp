@@ -39,6 +39,9 @@ bool insidePolygon(const std::vector<Ring>& rings, Vec2 p);
 double polylineLength(const std::vector<Vec2>& line);
 // Points every `step` metres along a polyline (both ends included).
 std::vector<Vec2> resamplePolyline(const std::vector<Vec2>& line, double step);
+// Points every `step` along each edge of a polyline (closed: also the edge back to the
+// start), every vertex included: corners are where a boundary leaves an area first.
+std::vector<Vec2> densifyPolyline(const std::vector<Vec2>& line, bool closed, double step);
 // Strips a duplicated closing vertex (GIS rings repeat the first vertex).
 Ring openRing(Ring ring);
 

@@ -66,6 +66,23 @@ std::optional<double> Heightfield::ground(double x, double y) const {
     return swz / sw;
 }
 
+bool Heightfield::inValidCell(double x, double y) const {
+    const GridSpec& g = grid_;
+    const Vec2 p{x, y};
+    const double u = (p.x - g.xmin) / g.cell, v = (g.ymax - p.y) / g.cell;
+    const double eps = 1e-9;
+    if (u < -eps || v < -eps || u > g.nx + eps || v > g.ny + eps) return false;
+    // Every cell whose closed square contains p (up to four at a corner).
+    const int ia = std::max(0, static_cast<int>(std::floor(u - eps)));
+    const int ib = std::min(g.nx - 1, static_cast<int>(std::floor(u + eps)));
+    const int ja = std::max(0, static_cast<int>(std::floor(v - eps)));
+    const int jb = std::min(g.ny - 1, static_cast<int>(std::floor(v + eps)));
+    for (int j = ja; j <= jb; ++j)
+        for (int i = ia; i <= ib; ++i)
+            if (valid(i, j)) return true;
+    return false;
+}
+
 std::optional<Vec2> Heightfield::gradient(int i, int j) const {
     if (!valid(i, j)) return std::nullopt;
     auto diff = [&](int ia, int ja, int ib, int jb, double& out) {

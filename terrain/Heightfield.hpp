@@ -64,7 +64,12 @@ public:
     // equals sample() wherever that is defined; in the outer half cell and beside
     // nodata, bilinear weights renormalised over the valid surrounding centres.
     // nullopt outside every valid cell's square.
+    // It is continuous, defined everywhere in the union of valid cells, and at the grid
+    // edge extends the edge values outwards at slope 0.
     std::optional<double> ground(double x, double y) const;
+    // True if (x, y) lies in a valid cell (closed squares: an edge or corner shared with
+    // a valid cell counts). Stricter than ground(), which reaches half a cell into nodata.
+    bool inValidCell(double x, double y) const;
     // Gradient (dz/dx, dz/dy) by central differences at a cell centre.
     std::optional<Vec2> gradient(int i, int j) const;
 

@@ -377,14 +377,13 @@ void requirePositive(const Zone& z, const std::string& key) {
     if (!(v > 0)) throw InputError(fmt::format("{}: {} must be > 0 (got {})", prefix(z), key, v));
 }
 
-// Points along the zone's outline every `step` (vertices included).
+// Points along the zone's outline every `step`, vertices included.
 std::vector<Vec2> outlinePoints(const Zone& z, double step) {
     if (z.kind == GeometryKind::Point) return {z.point};
-    if (z.kind == GeometryKind::Line) return resamplePolyline(z.line, step);
+    if (z.kind == GeometryKind::Line) return densifyPolyline(z.line, false, step);
     std::vector<Vec2> out;
-    for (Ring r : z.rings) {
-        r.push_back(r.front());
-        auto pts = resamplePolyline(r, step);
+    for (const Ring& r : z.rings) {
+        auto pts = densifyPolyline(r, true, step);
         out.insert(out.end(), pts.begin(), pts.end());
     }
     return out;
@@ -394,7 +393,7 @@ std::vector<Vec2> outlinePoints(const Zone& z, double step) {
 
 std::optional<Vec2> firstPointOffTerrain(const Zone& z, const Heightfield& dem) {
     for (Vec2 p : outlinePoints(z, dem.cell()))
-        if (!dem.ground(p.x, p.y)) return p;
+        if (!dem.inValidCell(p.x, p.y)) return p;
     return std::nullopt;
 }
 

@@ -80,13 +80,13 @@ ZoneSet readZones(const std::filesystem::path& path, const Crs& target);
 // volume_m3 > 0; at least one sediment zone, each with solid_volume_m3 > 0 and
 // 0 < porosity < 1; structures with height_m > 0 (line structures also thickness_m > 0);
 // at least one monitor; at most one centreline; every zone on the terrain (vertices and
-// edges, sampled every DEM cell, where dem.ground is defined). Throws InputError naming
+// edges, sampled every DEM cell, each point in a valid DEM cell). Throws InputError naming
 // the file, the feature, the value and what is expected. Logs warnings for suspicious
 // but usable input (monitor bed_elevation_m far from the DEM, centreline running uphill).
 void validateZones(const ZoneSet& zones, const Heightfield& dem);
 
-// The first point of the zone's outline (sampled every DEM cell) where dem.ground is
-// undefined; nullopt when the whole outline lies on the terrain.
+// The first point of the zone's outline (sampled every DEM cell, vertices included) that
+// lies in no valid DEM cell; nullopt when the whole outline lies on the terrain.
 std::optional<Vec2> firstPointOffTerrain(const Zone& z, const Heightfield& dem);
 
 // For every analysis and sediment zone: the part of the centreline inside the polygon

@@ -1,6 +1,5 @@
 // Geometry helpers of the terrain mesher: the valid-area outline, the ground
 // surface over the whole valid area, and distance to a polyline.
-#include "mesh/DemSurface.hpp"
 #include "mesh/Footprint.hpp"
 #include "mesh/PolylineDistance.hpp"
 #include "mesh/ValidOutline.hpp"
@@ -102,26 +101,26 @@ TEST_CASE("ground elevation equals sample where defined and extends it continuou
     for (int k = 0; k < 20000; ++k) {
         const Vec2 p{ux(rng), uy(rng)};
         const auto s = dem.sample(p.x, p.y);
-        const auto z = groundElevation(dem, p);
+        const auto z = dem.ground(p.x, p.y);
         if (s) {
             REQUIRE(z);
             CHECK(std::abs(*z - *s) < 1e-9);
             ++compared;
         }
-        if (inValidCell(dem, p)) {
+        if (dem.inValidCell(p.x, p.y)) {
             REQUIRE(z);  // defined over the whole valid area, band included
             if (!s) ++banded;
             // Continuity: a 1e-6 m step changes z by at most slope * step.
-            const auto z2 = groundElevation(dem, {p.x + 1e-6, p.y - 1e-6});
+            const auto z2 = dem.ground(p.x + 1e-6, p.y - 1e-6);
             REQUIRE(z2);
             CHECK(std::abs(*z2 - *z) < 1e-4);
         }
     }
     CHECK(compared > 1000);
     CHECK(banded > 100);
-    CHECK_FALSE(groundElevation(dem, {g.xmin - 1, g.ymax}));
-    CHECK_FALSE(inValidCell(dem, {g.centreX(5), g.centreY(4)}));  // nodata cell
-    CHECK(inValidCell(dem, {g.xmin + 4 * g.cell, g.ymax - 3 * g.cell}));  // corner shared with a valid cell
+    CHECK_FALSE(dem.ground(g.xmin - 1, g.ymax));
+    CHECK_FALSE(dem.inValidCell(g.centreX(5), g.centreY(4)));  // nodata cell
+    CHECK(dem.inValidCell(g.xmin + 4 * g.cell, g.ymax - 3 * g.cell));  // corner shared with a valid cell
 }
 
 TEST_CASE("polyline distance matches brute force within the cut-off", "[mesh][distance]") {

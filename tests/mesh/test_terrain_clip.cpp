@@ -1,5 +1,4 @@
 // Clipping structure footprints to the DEM's valid area.
-#include "mesh/DemSurface.hpp"
 #include "mesh/TerrainClip.hpp"
 #include "SyntheticDem.hpp"
 
@@ -32,8 +31,8 @@ TEST_CASE("a footprint past the DEM edge keeps the part over valid cells, inset 
     CHECK(signedArea(cut->ring) == Approx(55.0).epsilon(1e-9));
     for (Vec2 p : cut->ring) {
         INFO(p.x << ", " << p.y);
-        CHECK(inValidCell(dem, p));
-        CHECK(groundElevation(dem, p));
+        CHECK(dem.inValidCell(p.x, p.y));
+        CHECK(dem.ground(p.x, p.y));
     }
 }
 

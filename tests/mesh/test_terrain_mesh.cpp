@@ -1,7 +1,6 @@
 // Terrain shells on synthetic DEMs: vertices on the surface, plan area equal to
 // the valid area, normals up, a conforming mesh with the right topology, and
 // real refinement along the flow path.
-#include "mesh/DemSurface.hpp"
 #include "mesh/TerrainMesh.hpp"
 #include "mesh/ValidOutline.hpp"
 #include "terrain/Error.hpp"
@@ -117,7 +116,7 @@ TEST_CASE("terrain mesh of a paraboloid with a nodata region", "[mesh][terrain]"
     int compared = 0;
     for (const auto& n : m.nodes) {
         const auto s = dem.sample(n[0], n[1]);
-        const auto g = groundElevation(dem, {n[0], n[1]});
+        const auto g = dem.ground(n[0], n[1]);
         REQUIRE(g);
         CHECK(n[2] == *g);
         if (s) worst = std::max(worst, std::abs(n[2] - *s)), ++compared;
@@ -139,7 +138,7 @@ TEST_CASE("terrain mesh of a paraboloid with a nodata region", "[mesh][terrain]"
         const double cy = (m.nodes[t[0]][1] + m.nodes[t[1]][1] + m.nodes[t[2]][1]) / 3;
         bool near = false;
         for (double dx : {-0.5, 0.0, 0.5})
-            for (double dy : {-0.5, 0.0, 0.5}) near = near || inValidCell(dem, {cx + dx, cy + dy});
+            for (double dy : {-0.5, 0.0, 0.5}) near = near || dem.inValidCell(cx + dx, cy + dy);
         REQUIRE(near);
     }
     bool manifold = false;

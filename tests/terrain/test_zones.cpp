@@ -424,3 +424,23 @@ TEST_CASE("Yohutagawa bed slopes agree with the data README", "[zones][yohutagaw
     WARN(fmt::format("MP: DEM {:.2f} m, bed_elevation_m {}", zmp, zones.find("MP")->number("bed_elevation_m")));
     CHECK(std::abs(zmp - 125.0) < 1.0);
 }
+
+TEST_CASE("a zone is on the terrain only where its outline, corners included, lies in valid cells", "[zones]") {
+    // 10 x 10 cells of 1 m, the east column (x 9..10) nodata.
+    Heightfield dem = test::functionDem(0, 10, 1, 10, [](double, double) { return 5.0; });
+    for (int j = 0; j < 10; ++j) dem.at(9, j) = NAN;
+    Zone z;
+    z.name = "z";
+    z.kind = GeometryKind::Polygon;
+    // A thin triangle whose tip at x = 9.3 is the only point off the valid cells: with
+    // 1 m sampling along the ring a distance-carrying resample steps past it.
+    z.rings = {{{1.0, 4.6}, {9.3, 5.05}, {1.0, 5.4}}};
+    const auto off = firstPointOffTerrain(z, dem);
+    REQUIRE(off);
+    CHECK(off->x == Approx(9.3));
+    // In the half cell beside nodata ground() is still defined, but it is no valid cell.
+    CHECK(dem.ground(9.3, 5.05));
+    CHECK_FALSE(dem.inValidCell(9.3, 5.05));
+    z.rings = {{{1.0, 4.6}, {8.9, 5.05}, {1.0, 5.4}}};
+    CHECK_FALSE(firstPointOffTerrain(z, dem));
+}
