@@ -69,7 +69,6 @@ void Solver::prepare() {
     wallForce_.resize(n * maxWallHits);
     imageCount_.resize(n);
     imageMask_.resize(n * maxImages);
-    partForceByThread_.assign(std::size_t(omp_get_max_threads()) * partNames_.size(), Vec3::Zero());
     state_.partForces.resize(partNames_.size(), Vec3::Zero());
     // Contact step limit: the segment penalty must stay below leapfrog's stability bound
     // (omega dt < 2); 0.3 sqrt(m/K) leaves a margin. The soft constraint scales with dt
@@ -367,39 +366,36 @@ void Solver::computeRates() {
 // Their reactions go to the wall parts.
 void Solver::contactWalls(double dt) {
     Particles& P = particles_;
-    const std::size_t nParts = partNames_.size();
-    const std::size_t slots = std::size_t(omp_get_max_threads()) * nParts;
-    if (partForceByThread_.size() < slots) partForceByThread_.resize(slots);  // thread count raised
-    std::fill(partForceByThread_.begin(), partForceByThread_.end(), Vec3::Zero());
     const double rc = 0.5 * config_.particle_spacing;
     const auto n = static_cast<std::int64_t>(P.size());
-#pragma omp parallel if (n >= parallelMinParticles)
-    {
-        Vec3* mine = partForceByThread_.data() + std::size_t(omp_get_thread_num()) * nParts;
-#pragma omp for schedule(static)
-        for (std::int64_t i = 0; i < n; ++i) {
-            const MaterialParams& mat = materials_[P.material[i]];
-            const surface_contact::Slave slave{P.x[i], P.v[i], P.m[i], rc, mat.bulkModulus()};
-            Vec3 f = Vec3::Zero();
-            for (int k = 0; k < wallHitCount_[i]; ++k) {
-                const auto& [hit, w] = wallHits_[std::size_t(i) * maxWallHits + k];
-                const Vec3 fh = wallForce_[std::size_t(i) * maxWallHits + k] +
-                                surface_contact::force(walls_[w], hit, slave, dt, config_.contact);
-                f += fh;
-                mine[wallPartOffset_[w] + hit.part] -= fh;  // reaction on the structure
-            }
-            // Plane flow: rounding in the closest point must not push y off 0 (a 2D run
-            // with y != 0 cannot be resumed; tests/solver/test_io.cpp checkpoint test).
-            if (config_.dim == 2) f.y() = 0.0;
-            P.fc[i] = f;
-            P.a[i] += f / P.m[i];
+#pragma omp parallel for schedule(static) if (n >= parallelMinParticles)
+    for (std::int64_t i = 0; i < n; ++i) {
+        const MaterialParams& mat = materials_[P.material[i]];
+        const surface_contact::Slave slave{P.x[i], P.v[i], P.m[i], rc, mat.bulkModulus()};
+        Vec3 f = Vec3::Zero();
+        for (int k = 0; k < wallHitCount_[i]; ++k) {
+            const std::size_t slot = std::size_t(i) * maxWallHits + k;
+            // The slot held the mirror images' force (computeRates); it now holds the
+            // hit's whole force, summed into the parts below.
+            const auto& [hit, w] = wallHits_[slot];
+            wallForce_[slot] += surface_contact::force(walls_[w], hit, slave, dt, config_.contact);
+            f += wallForce_[slot];
         }
+        // Plane flow: rounding in the closest point must not push y off 0 (a 2D run
+        // with y != 0 cannot be resumed; tests/solver/test_io.cpp checkpoint test).
+        if (config_.dim == 2) f.y() = 0.0;
+        P.fc[i] = f;
+        P.a[i] += f / P.m[i];
     }
-    for (std::size_t k = 0; k < nParts; ++k) {
-        Vec3 total = Vec3::Zero();
-        for (std::size_t t = 0; t * nParts < partForceByThread_.size(); ++t) total += partForceByThread_[t * nParts + k];
-        state_.partForces[k] = total;
-    }
+    // Reactions on the structures, summed in particle order: the same bits for any
+    // thread count.
+    std::fill(state_.partForces.begin(), state_.partForces.end(), Vec3::Zero());
+    for (std::int64_t i = 0; i < n; ++i)
+        for (int k = 0; k < wallHitCount_[i]; ++k) {
+            const std::size_t slot = std::size_t(i) * maxWallHits + k;
+            const auto& [hit, w] = wallHits_[slot];
+            state_.partForces[wallPartOffset_[w] + hit.part] -= wallForce_[slot];
+        }
 }
 
 }  // namespace sabo::solver

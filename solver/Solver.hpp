@@ -145,10 +145,9 @@ private:
     static constexpr int maxWallHits = 4;  // floor + two side walls + one structure
     std::vector<WallHit> wallHits_;        // maxWallHits slots per particle
     std::vector<std::uint8_t> wallHitCount_;
-    std::vector<Vec3> wallForce_;  // N, mirror-image force per hit slot (computeRates)
+    std::vector<Vec3> wallForce_;  // N, per hit slot: mirror-image force (computeRates), then + penalty (contactWalls)
     static constexpr int maxImages = (1 << maxWallHits) - 1;
     std::vector<std::uint8_t> imageMask_, imageCount_;  // per particle: plane sets to mirror across
-    std::vector<Vec3> partForceByThread_;  // threads x parts, reduced in thread order
 };
 
 }  // namespace sabo::solver

@@ -40,13 +40,17 @@ TEST_CASE("SPH dam break conserves mass, balances momentum with gravity and wall
 
 namespace {
 // 3D dam break with 4,096 particles (above the solver's serial threshold), 60 steps.
-solver::Particles run3D(int threads) {
+struct Run3D {
+    solver::Particles particles;
+    std::vector<Vec3> partForces;  // N, on each wall part after the last step
+};
+Run3D run3D(int threads) {
     const int saved = omp_get_max_threads();
     omp_set_num_threads(threads);
     test::DamBreak3D d(0.1, 2.0, 0.3, 0.05, 16, 10.0, true, 0.1);
     for (int k = 0; k < 60; ++k) d.solver.step();
     omp_set_num_threads(saved);
-    return d.solver.particles();
+    return {d.solver.particles(), d.solver.partForces()};
 }
 bool bitIdentical(const solver::Particles& p, const solver::Particles& q) {
     if (p.size() != q.size()) return false;
@@ -58,10 +62,16 @@ bool bitIdentical(const solver::Particles& p, const solver::Particles& q) {
 }  // namespace
 
 TEST_CASE("SPH runs are bit-identical for the same thread count and between 1 and 2 threads", "[sph][determinism]") {
-    const solver::Particles twoA = run3D(2), twoB = run3D(2), one = run3D(1);
+    const Run3D runA = run3D(2), runB = run3D(2), runOne = run3D(1);
+    const solver::Particles &twoA = runA.particles, &twoB = runB.particles, &one = runOne.particles;
     REQUIRE(twoA.size() == 4096);
     CHECK(bitIdentical(twoA, twoB));
     CHECK(bitIdentical(twoA, one));
+    // The forces on the walls too (probes.csv), not only the particles.
+    CHECK(runA.partForces == runOne.partForces);
+    double floorForce = 0;
+    for (const Vec3& f : runOne.partForces) floorForce = std::max(floorForce, f.norm());
+    CHECK(floorForce > 0);
     // The run moved: the test compares states that differ from the initial lattice.
     double vmax = 0;
     for (const Vec3& v : one.v) vmax = std::max(vmax, v.norm());
