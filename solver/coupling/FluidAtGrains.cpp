@@ -21,8 +21,7 @@ void sampleFluidAtGrains(const Particles& fluid, const CellGrid& sphGrid, const 
         const Vec3& xk = grains.x[k];
         double solid = 0.0;
         grainGrid.forEachNear(grains.x, xk, support, [&](std::uint32_t l, const Vec3&, double r2) {
-            const double d = 2.0 * grains.radius[l];
-            solid += std::numbers::pi * d * d * d / 6.0 * kernel.W(std::sqrt(r2));
+            solid += dem::sphereVolume(grains.radius[l]) * kernel.W(std::sqrt(r2));
         });
         out.porosity[k] = std::clamp(1.0 - solid, params.porosity_min, 1.0);
 

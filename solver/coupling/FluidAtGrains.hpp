@@ -42,7 +42,7 @@ struct SamplingParams {
 // V5 (d 4 mm, h 2.1 mm) -- which puts lone grains in the Ergun regime. A case should pick
 // h_c >= 1.5 d or so (eps >= 0.95); validation can call this to check.
 inline double lonePorosity(const Kernel& kernel, double diameter) {
-    return 1.0 - 3.141592653589793 * diameter * diameter * diameter / 6.0 * kernel.W(0.0);
+    return 1.0 - dem::sphereVolume(0.5 * diameter) * kernel.W(0.0);
 }
 
 // sphGrid: built on fluid.x with cell >= kernel.support(); grainGrid: on grains.x, likewise.

@@ -11,7 +11,7 @@ void grainFluidForces(const dem::Grains& grains, const FluidAtGrains& fluid, con
     force.assign(grains.size(), Vec3::Zero());
     dem::forEachGrain(grains.size(), [&](std::size_t k) {
         if (!(fluid.shepard[k] > 0.0)) return;
-        const double d = 2.0 * grains.radius[k], volume = std::numbers::pi * d * d * d / 6.0;
+        const double d = 2.0 * grains.radius[k], volume = dem::sphereVolume(grains.radius[k]);
         Vec3 f = Vec3::Zero();
         if (params.drag) {
             const DragInput in{fluid.porosity[k], d, params.sphericity, fluid.rho[k], fluid.mu[k]};

@@ -13,7 +13,7 @@ void Grains::reserve(std::size_t n) {
 }
 
 void Grains::add(const Vec3& pos, const Vec3& vel, double r, double rho, int materialIndex) {
-    const double mass = rho * 4.0 / 3.0 * std::numbers::pi * r * r * r;
+    const double mass = rho * sphereVolume(r);
     id.push_back(static_cast<std::int64_t>(x.size()));
     x.push_back(pos);
     v.push_back(vel);

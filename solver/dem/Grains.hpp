@@ -7,11 +7,15 @@
 //   material index into the grain materials, id stable grain id (contact history keys),
 //   contacts grain-grain and wallContacts grain-surface contact counts (output fields).
 #include <cstdint>
+#include <numbers>
 #include <vector>
 
 #include "solver/core/Vec3.hpp"
 
 namespace sabo::solver::dem {
+
+// Volume of a sphere of radius r, m^3.
+inline double sphereVolume(double r) { return 4.0 / 3.0 * std::numbers::pi * r * r * r; }
 
 struct Grains {
     std::vector<Vec3> x, v, w, f, torque, fExt;
