@@ -101,6 +101,7 @@ void Solver::resume(const SolverState& state) {
     prepare();
     state_ = state;
     state_.partForces.resize(partNames_.size(), Vec3::Zero());
+    updatePressure();  // p is restored already; this refills the sound speeds the step limit reads
 }
 
 StepInfo Solver::step() {
@@ -140,7 +141,7 @@ StepLimit Solver::chooseTimeStep() const {
 #pragma omp parallel for schedule(static) reduction(max : cMax, vMax, aMax, nuMax) if (n >= parallelMinParticles)
     for (std::int64_t i = 0; i < n; ++i) {
         const MaterialParams& mat = materials_[P.material[i]];
-        double c = murnaghan::soundSpeed(P.rho[i], mat);
+        double c = soundSpeed_[i];  // updatePressure's, for this very density
         if (mat.model == MaterialModel::ElasticPlasticHydro)  // shear waves stiffen the solid
             c = std::sqrt(c * c + 4.0 / 3.0 * mat.shear_modulus / P.rho[i]);
         cMax = std::max(cMax, c);
