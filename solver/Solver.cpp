@@ -95,6 +95,7 @@ void Solver::initialize() {
     updatePressure();
     computeRates();
     contactWalls(chooseTimeStep().dt);
+    if (externalForces_) externalForces_(0.0);
 }
 
 void Solver::resume(const SolverState& state) {
@@ -117,6 +118,7 @@ StepInfo Solver::step() {
     updatePressure();
     computeRates();
     contactWalls(dt);
+    if (externalForces_) externalForces_(dt);
     kick(0.5 * dt);
     state_.time += dt;
     spdlog::debug("step {} t = {:.6e} s dt = {:.3e} s (limited by {})", state_.step, state_.time, dt,
@@ -150,7 +152,7 @@ StepLimit Solver::chooseTimeStep() const {
         nuMax = std::max(nuMax, P.muEff[i] / P.rho[i]);
     }
     return sabo::solver::chooseTimeStep(
-        {kernel_.h(), config_.cfl, cMax, vMax, aMax, nuMax, dtContact_, config_.dt_max});
+        {kernel_.h(), config_.cfl, cMax, vMax, aMax, nuMax, dtContact_, std::min(config_.dt_max, stepCap_)});
 }
 
 void Solver::kick(double dt) {

@@ -12,6 +12,8 @@
 // cell grid's stable order), so a run is bit-identical for any thread count.
 #include <array>
 #include <cstdint>
+#include <functional>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -67,6 +69,17 @@ public:
     void resume(const SolverState& state);
 
     StepInfo step();
+
+    // Forces from outside the SPH (the grains of a coupled run, CoupledSolver.hpp):
+    // f(dt) runs inside step() after the wall contact -- particles at the new positions,
+    // accelerations complete -- and may add to particles().a before the closing half kick;
+    // initialize() calls it with dt = 0. Set before initialize() / resume().
+    void setExternalForces(std::function<void(double dt)> f) { externalForces_ = std::move(f); }
+    // An upper bound on dt from outside (e.g. the grains' drag relaxation time), s, > 0;
+    // it counts as the 'maximum' criterion. Infinity = none.
+    void setStepCap(double dt) { stepCap_ = dt; }
+    // The cell grid of the current positions (forEachNear takes any search radius).
+    const CellGrid& cellGrid() const { return grid_; }
 
     double time() const { return state_.time; }
     std::int64_t stepCount() const { return state_.step; }
@@ -128,6 +141,8 @@ private:
     SolverState state_;
     double dtContact_ = 0.0;
     bool ready_ = false;
+    std::function<void(double)> externalForces_;
+    double stepCap_ = std::numeric_limits<double>::infinity();
     std::int64_t lastPairs_ = 0;
     static constexpr std::int64_t logInterval = 5000;  // steps between info lines
     std::array<std::int64_t, 5> criterionCount_{};      // per StepCriterion since the last line
