@@ -9,6 +9,7 @@
 #include "pipeline/Simulate.hpp"
 
 #include "pipeline/FlowProbes.hpp"
+#include "pipeline/HazardMaxima.hpp"
 
 #include <csignal>
 #include <cstdio>
@@ -143,7 +144,16 @@ int simulate(const CaseFile& cf, const SimulateOptions& o) {
     std::unique_ptr<io::ProbeFile> probes;
     // Terrain runs: front chainage, fastest particle, slurry depth at the monitors.
     std::optional<FlowProbes> flow;
-    if (sc.terrain) flow.emplace(*sc.terrain, sc.config.particle_spacing);
+    // Weak compressibility (PHYSICS.md 2): c0 >= 10 v_max was checked against the
+    // velocity scale before the run; the run checks it against the speeds it reaches.
+    double c0Min = std::numeric_limits<double>::infinity(), maxSpeed = 0.0, maxSpeedAt = 0.0;
+    for (const auto& m : sc.materials) c0Min = std::min(c0Min, m.c0);
+    bool machWarned = false;
+    std::optional<HazardMaxima> hazard;  // per-cell maxima of flow depth, speed, rho v^2
+    if (sc.terrain) {
+        flow.emplace(*sc.terrain, sc.config.particle_spacing);
+        hazard.emplace(sc.terrain->dem, Vec2{sc.terrain->originX, sc.terrain->originY});
+    }
     const std::vector<std::string> flowColumns = flow ? flow->columns() : std::vector<std::string>{};
     // Energy available to the flow: potential over the case height plus kinetic at the
     // velocity scale (which covers the initial speeds). Walls do no net work, so more
@@ -157,12 +167,24 @@ int simulate(const CaseFile& cf, const SimulateOptions& o) {
                          {{"schedule", {outputs.next, probeRows.next, checkpoints.next, double(series.snapshots().size())}},
                           {"probe_impulse", J},
                           {"probe_since", {probeSince}}}};
+        c.run["max_speed"] = {maxSpeed, maxSpeedAt};
+        if (hazard) c.run["hazard_maxima"] = hazard->state();
         io::writeCheckpoint(dir / checkpointName, solver.particles(), c);
     };
     auto writeProbe = [&](const solver::StepInfo& s, bool instantaneous) {
         io::ProbeRow row{s.time, s.dt, s.step, std::string(solver::toString(s.criterion)),
                          kineticEnergy(solver.particles()), momentum(solver.particles()), {}, {}};
         if (flow) row.extras = flow->sample(solver.particles());
+        if (hazard) hazard->sample(solver.particles());
+        for (const Vec3& v : solver.particles().v)
+            if (v.norm() > maxSpeed) maxSpeed = v.norm(), maxSpeedAt = s.time;
+        if (!machWarned && maxSpeed > 0.1 * c0Min) {
+            machWarned = true;
+            spdlog::warn("simulate: at t = {:.4g} s a particle moves at {:.3g} m/s, Mach {:.3f} > 0.1 for c0 = {:.4g} m/s: "
+                         "density errors may exceed ~1% there; a larger simulate.velocity_scale (or c0) keeps the run "
+                         "weakly compressible (summary.json: max_mach)",
+                         s.time, maxSpeed, maxSpeed / c0Min, c0Min);
+        }
         const double span = s.time - probeSince;
         for (std::size_t k = 0; k < parts; ++k)
             row.partForces.push_back(instantaneous || !(span > 0) ? solver.partForces()[k] : Vec3(impulse[k] / span));
@@ -187,6 +209,9 @@ int simulate(const CaseFile& cf, const SimulateOptions& o) {
         const auto& J = c.run.at("probe_impulse");
         for (std::size_t k = 0; k < parts; ++k) impulse[k] = {J.at(3 * k), J.at(3 * k + 1), J.at(3 * k + 2)};
         probeSince = c.run.at("probe_since").at(0);
+        if (hazard) hazard->restore(c.run.at("hazard_maxima"));
+        maxSpeed = c.run.at("max_speed").at(0), maxSpeedAt = c.run.at("max_speed").at(1);
+        machWarned = maxSpeed > 0.1 * c0Min;
         solver.resume(c.state);
         series.resumeAfter(static_cast<std::size_t>(sched.at(3)));
         probes = std::make_unique<io::ProbeFile>(dir / "probes.csv", solver.partNames(), c.state.step, flowColumns);
@@ -251,6 +276,7 @@ int simulate(const CaseFile& cf, const SimulateOptions& o) {
             series.write(solver.particles(), solver.time(), solver.stepCount());
         if (probeSince != solver.time()) writeProbe(last, false);
         writeCheckpoint();
+        if (hazard) hazard->write(dir);
     } catch (...) {
         progress.finish(solver.time(), solver.stepCount());
         if (solver.stepCount() > 0 && fs::exists(dir / checkpointName)) {
@@ -270,6 +296,9 @@ int simulate(const CaseFile& cf, const SimulateOptions& o) {
         {"particle_spacing_m", sc.config.particle_spacing},
         {"smoothing_length_m", solver.kernel().h()},
         {"velocity_scale_m_s", sc.velocityScale},
+        {"max_speed_m_s", maxSpeed},
+        {"max_speed_time_s", maxSpeedAt},
+        {"max_mach", maxSpeed / c0Min},
         {"end_time_s", solver.time()},
         {"steps", solver.stepCount()},
         {"snapshots", series.snapshots().size()},
@@ -291,6 +320,7 @@ int simulate(const CaseFile& cf, const SimulateOptions& o) {
                                    {"y_m", sc.terrain->originY},
                                    {"crs", sc.terrain->crsName},
                                    {"meaning", "positions are local: x_crs = x + x_m, y_crs = y + y_m, z unchanged"}};
+        summary["hazard_maps"] = HazardMaxima::fileNames();
         summary["grains"] = {{"seeded", grains},
                              {"simulated", false},
                              {"note", "seeded and written to grains.h5 for inspection; the SPH-DEM coupling is not "

@@ -13,6 +13,7 @@
 
 #include "pipeline/CaseFile.hpp"
 #include "solver/Solver.hpp"
+#include "terrain/Heightfield.hpp"
 
 namespace sabo {
 
@@ -62,6 +63,7 @@ struct TerrainRun {
         double x = 0, y = 0, ground = 0;  // m
     };
     std::vector<Monitor> monitors;
+    Heightfield dem;  // build-terrain's DEM, CRS coordinates (hazard maxima per cell)
 };
 
 struct SimulationInputs {

@@ -88,6 +88,7 @@ void readTerrainCase(const CaseFile& cf, const SimulationInputs& in, SimulationC
     run.originY = tc.origin.y;
     run.crsName = tc.dem.crs().name();
     run.crsWkt = tc.dem.crs().wkt();
+    run.dem = tc.dem;
     if (auto c = tc.zones.withRole(ZoneRole::Centreline); !c.empty())
         for (Vec2 p : c.front()->line) run.thalweg.push_back({p.x - tc.origin.x, p.y - tc.origin.y});
     for (const Zone* z : tc.zones.withRole(ZoneRole::Monitor))

@@ -4,11 +4,13 @@
 // terrain mesh, the slurry's centre of mass moves downhill, the local origin and the
 // (not simulated) grains are written, a scenario removes the check dam, and bad inputs
 // exit 2 naming the key.
+#include "pipeline/HazardMaxima.hpp"
 #include "pipeline/SimulateGeometry.hpp"
 #include "pipeline/TerrainCase.hpp"
 #include "solver/fem/RigidSurface.hpp"
 #include "solver/io/Hdf5.hpp"
 #include "solver/io/Snapshot.hpp"
+#include "terrain/Raster.hpp"
 
 #include "SyntheticCase.hpp"
 
@@ -16,6 +18,8 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <cstring>
+#include <fstream>
 #include <iostream>
 
 using namespace sabo;
@@ -140,6 +144,25 @@ TEST_CASE("simulate runs the slurry of a terrain case over build-terrain's walls
     CHECK(summary["grains"]["simulated"] == false);
     CHECK(summary["grains"]["seeded"].get<std::size_t>() == tc.sediments.at(0).bed.centres.size());
     CHECK(summary["mass_change_relative"].get<double>() == 0.0);
+
+    // Hazard maxima: in the DEM's CRS; per-cell maxima are at least the t = 0 layer, so
+    // the depth map holds at least the seeded volume, and the fastest cell is the run's
+    // fastest particle (both sampled at the probe rows).
+    const Heightfield maxDepth = readRaster(run / "max_flow_depth.tif");
+    const Heightfield maxSpeed = readRaster(run / "max_speed.tif");
+    CHECK(maxDepth.crs().name() == tc.dem.crs().name());
+    CHECK(maxDepth.grid().xmin == tc.dem.grid().xmin);
+    double volume = 0, fastest = 0;
+    for (float d : maxDepth.values())
+        if (!std::isnan(d)) volume += d * maxDepth.cell() * maxDepth.cell();
+    for (float v : maxSpeed.values())
+        if (!std::isnan(v)) fastest = std::max(fastest, double(v));
+    const double seeded = 8.0 * double(n);
+    std::cout << "terrain simulate: hazard maxima hold " << volume << " m3 (seeded " << seeded << " m3), fastest cell "
+              << fastest << " m/s, summary max speed " << summary["max_speed_m_s"].get<double>() << " m/s\n";
+    CHECK(volume >= seeded * (1 - 1e-6));
+    CHECK(fastest == Approx(summary["max_speed_m_s"].get<double>()).epsilon(1e-6));
+    CHECK(summary["max_mach"].get<double>() < 0.1);
     {
         const auto grains = solver::io::hdf5::File::openReadOnly(run / "grains.h5");
         CHECK(grains.root().read<double>("radius").size() == tc.sediments.at(0).bed.radii.size());
@@ -199,6 +222,27 @@ TEST_CASE("simulate runs the slurry of a terrain case over build-terrain's walls
         CHECK(sum["removed_structures"] == nlohmann::json({"check_dam"}));
         CHECK(sum["threads"] == 2);
         CHECK(fs::exists(run / "summary.json"));  // the base run is untouched
+
+        // Interrupted and resumed, the scenario ends with the same probes and hazard maps
+        // (the maxima travel in the checkpoint).
+        const fs::path whole = dir / "no_dam-whole";
+        fs::copy(out / "simulate-no_dam", whole, fs::copy_options::recursive);
+        const auto stop = runPipeline(sim + " --scenario no_dam --threads 2 --stop-at 0.02", dir / "no_dam-stop.log");
+        INFO(stop.output);
+        REQUIRE(stop.exitCode == 130);
+        const auto resumed = runPipeline(sim + " --scenario no_dam --threads 2 --resume", dir / "no_dam-resume.log");
+        INFO(resumed.output);
+        REQUIRE(resumed.exitCode == 0);
+        auto bytes = [](const fs::path& f) {
+            std::ifstream in(f, std::ios::binary);
+            return std::string(std::istreambuf_iterator<char>(in), {});
+        };
+        CHECK(bytes(out / "simulate-no_dam" / "probes.csv") == bytes(whole / "probes.csv"));
+        for (const std::string& name : HazardMaxima::fileNames()) {
+            const Heightfield a = readRaster(out / "simulate-no_dam" / name), b = readRaster(whole / name);
+            REQUIRE(a.values().size() == b.values().size());
+            CHECK(std::memcmp(a.values().data(), b.values().data(), a.values().size() * sizeof(float)) == 0);
+        }
     }
 
     // Bad inputs exit 2 naming the key.
