@@ -1,5 +1,6 @@
 #include "pipeline/CaseSchema.hpp"
 
+#include "pipeline/Analyse.hpp"
 #include "pipeline/BuildTerrain.hpp"
 #include "pipeline/Simulate.hpp"
 
@@ -14,6 +15,7 @@ std::vector<ParamSpec> caseParameters() {
     };
     for (auto& p : buildTerrainParameters()) all.push_back(p);
     for (auto& p : simulateParameters()) all.push_back(p);
+    for (auto& p : analyseParameters()) all.push_back(p);
     return all;
 }
 

@@ -199,11 +199,8 @@ PreviewLayout previewLayout(const PreviewInput& in) {
 
 void renderPreview(const PreviewInput& in, const std::filesystem::path& pngPath) {
     const PreviewLayout l = previewLayout(in);
-    Surface surface(cairo_image_surface_create(CAIRO_FORMAT_ARGB32, l.width, l.height));
-    Context ctx(cairo_create(surface.get()));
-    cairo_t* cr = ctx.get();
-    cairo_set_source_rgb(cr, 1, 1, 1);
-    cairo_paint(cr);
+    const Canvas canvas = whiteCanvas(l);
+    cairo_t* cr = canvas.cr();
     noDataBackground(cr, l);
 
     const MapView view(cr, l);
@@ -216,19 +213,7 @@ void renderPreview(const PreviewInput& in, const std::filesystem::path& pngPath)
     drawFrame(cr, l);
     drawTitle(cr, in, l);
     drawPanel(cr, in, l);
-    if (cairo_status(cr) != CAIRO_STATUS_SUCCESS)
-        throw std::runtime_error(fmt::format("{}: drawing failed: {}", pngPath.string(),
-                                             cairo_status_to_string(cairo_status(cr))));
-
-    namespace fs = std::filesystem;
-    const fs::path tmp = pngPath.parent_path() / (pngPath.stem().string() + ".partial.png");
-    const cairo_status_t st = cairo_surface_write_to_png(surface.get(), tmp.string().c_str());
-    if (st != CAIRO_STATUS_SUCCESS) {
-        std::error_code ec;
-        fs::remove(tmp, ec);
-        throw std::runtime_error(fmt::format("{}: cannot write PNG: {}", tmp.string(), cairo_status_to_string(st)));
-    }
-    fs::rename(tmp, pngPath);
+    writePng(canvas, pngPath);
 }
 
 }  // namespace sabo

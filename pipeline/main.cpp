@@ -3,10 +3,13 @@
 //   pipeline simulate --case data/cases/dambreak2d/case.toml --out runs/dambreak2d [--resume]
 //   pipeline simulate --case data/yohutagawa/case.toml --out runs/yohutagawa [--scenario no_dam]
 //     (a terrain case: after build-terrain into the same --out; a scenario writes DIR/simulate-NAME)
+//   pipeline analyse --case data/yohutagawa/case.toml --out runs/yohutagawa [--scenario no_dam]
+//     (after build-terrain and simulate into the same --out; writes DIR/analyse[-NAME]/report.md)
 //   pipeline schema                      (the case-file reference, Markdown)
 // Exit codes: 0 success, 2 bad input (the message names file, key and value),
 // 130 simulate interrupted (Ctrl-C; a checkpoint was written, --resume continues),
 // 1 any other failure.
+#include "pipeline/Analyse.hpp"
 #include "pipeline/BuildRigidMeshes.hpp"
 #include "pipeline/BuildTerrain.hpp"
 #include "pipeline/CaseSchema.hpp"
@@ -39,8 +42,13 @@ void addCaseOptions(CLI::App& sub, CommonOptions& o) {
     sub.add_option("--threads", o.threads, "OpenMP threads (default: all cores)")->check(CLI::NonNegativeNumber);
 }
 
-sabo::CaseFile loadCase(const CommonOptions& o) {
-    return sabo::CaseFile::load(o.casePath, sabo::caseParameters(), o.overrides);
+// A [[scenario]]'s overrides first, the command line's last (they win).
+sabo::CaseFile loadCase(const CommonOptions& o, const std::string& scenario = "") {
+    auto cf = sabo::CaseFile::load(o.casePath, sabo::caseParameters(), o.overrides);
+    if (scenario.empty()) return cf;
+    std::vector<std::string> all = sabo::scenarioOverrides(cf, scenario);
+    all.insert(all.end(), o.overrides.begin(), o.overrides.end());
+    return sabo::CaseFile::load(o.casePath, sabo::caseParameters(), all);
 }
 
 std::filesystem::path outputDir(const CommonOptions& o, const sabo::CaseFile& cf) {
@@ -71,6 +79,13 @@ int main(int argc, char** argv) {
     simulate->add_option("--scenario", scenario,
                          "Run the case file's [[scenario]] of this name (its set overrides, then --set) into DIR/simulate-NAME");
     simulate->add_option("--stop-at", stopAt, "Stop (as on Ctrl-C, with a checkpoint) at this simulated time, s");
+    CommonOptions ana;
+    std::string anaScenario;
+    auto* analyseCmd = app.add_subcommand("analyse", "build-terrain + simulate outputs → deposit and hazard rasters, "
+                                                     "volumes, erosion, Takahashi, front, forces, report");
+    addCaseOptions(*analyseCmd, ana);
+    analyseCmd->add_option("--scenario", anaScenario,
+                           "Analyse DIR/simulate-NAME (default: the base run DIR/simulate) into DIR/analyse-NAME");
     auto* schema = app.add_subcommand("schema", "Print the case-file reference (Markdown)");
 
     CLI11_PARSE(app, argc, argv);
@@ -93,18 +108,18 @@ int main(int argc, char** argv) {
             }
         }
         if (*simulate) {
-            auto cf = loadCase(sim);
-            if (!scenario.empty()) {  // the scenario's overrides first, the command line's last (they win)
-                std::vector<std::string> all = sabo::scenarioOverrides(cf, scenario);
-                all.insert(all.end(), sim.overrides.begin(), sim.overrides.end());
-                cf = sabo::CaseFile::load(sim.casePath, sabo::caseParameters(), all);
-            }
+            const auto cf = loadCase(sim, scenario);
             const auto out = outputDir(sim, cf);
             std::string again = fmt::format("{} simulate --case {} --out {}", argv[0], sim.casePath, out.string());
             if (!scenario.empty()) again += fmt::format(" --scenario {}", scenario);
             for (const auto& s : sim.overrides) again += fmt::format(" --set '{}'", s);
             if (sim.threads > 0) again += fmt::format(" --threads {}", sim.threads);
             return sabo::simulate(cf, {out, resume, sim.threads, stopAt, again + " --resume", scenario});
+        }
+        if (*analyseCmd) {
+            if (ana.threads > 0) omp_set_num_threads(ana.threads);
+            const auto cf = loadCase(ana, anaScenario);
+            sabo::analyse(cf, {outputDir(ana, cf), anaScenario});
         }
     } catch (const sabo::InputError& e) {
         spdlog::error("{}", e.what());

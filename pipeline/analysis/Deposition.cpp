@@ -6,6 +6,25 @@
 
 namespace sabo::analysis {
 
+CellShares cellShares(const Heightfield& dem, Vec2 p) {
+    const GridSpec& g = dem.grid();
+    CellShares out;
+    if (!g.contains(p.x, p.y)) return out;
+    const GridSpec::Stencil st = g.bilinear(p.x, p.y);
+    double sum = 0;
+    for (int c = 0; c < 4; ++c)
+        if (st.w[c] > 0 && dem.valid(st.i[c], st.j[c])) {
+            out.i[out.count] = st.i[c];
+            out.j[out.count] = st.j[c];
+            out.w[out.count] = st.w[c];
+            sum += st.w[c];
+            ++out.count;
+        }
+    if (sum <= 1e-12) return CellShares{};
+    for (int c = 0; c < out.count; ++c) out.w[c] /= sum;
+    return out;
+}
+
 Deposit depositFromParticles(const Heightfield& dem, const DepositParticles& particles) {
     if (particles.position.size() != particles.volume.size())
         throw std::invalid_argument("depositFromParticles: positions and volumes differ in length");
@@ -16,18 +35,10 @@ Deposit depositFromParticles(const Heightfield& dem, const DepositParticles& par
     auto at = [&](int i, int j) -> double& { return vol[static_cast<std::size_t>(j) * g.nx + i]; };
 
     for (std::size_t k = 0; k < particles.position.size(); ++k) {
-        const Vec2 p = particles.position[k];
         const double v = particles.volume[k];
-        const GridSpec::Stencil st = g.bilinear(p.x, p.y);
-        double sum = 0;
-        for (int c = 0; c < 4; ++c)
-            if (st.w[c] > 0 && dem.valid(st.i[c], st.j[c])) sum += st.w[c];
-        if (!g.contains(p.x, p.y) || sum <= 1e-12) {
-            out.offTerrainVolume += v;
-            continue;
-        }
-        for (int c = 0; c < 4; ++c)
-            if (st.w[c] > 0 && dem.valid(st.i[c], st.j[c])) at(st.i[c], st.j[c]) += v * st.w[c] / sum;
+        const CellShares sh = cellShares(dem, particles.position[k]);
+        if (sh.count == 0) out.offTerrainVolume += v;
+        for (int c = 0; c < sh.count; ++c) at(sh.i[c], sh.j[c]) += v * sh.w[c];
     }
 
     const double area = g.cell * g.cell;
@@ -37,7 +48,7 @@ Deposit depositFromParticles(const Heightfield& dem, const DepositParticles& par
             const double d = at(i, j) / area;
             out.depth.at(i, j) = static_cast<float>(d);
             out.volume += at(i, j);
-            if (d > out.maxDepth) {
+            if (d > out.maxDepth) {  // net deposits: erosion (d < 0) never is the maximum
                 out.maxDepth = d;
                 out.maxAt = {g.centreX(i), g.centreY(j)};
             }

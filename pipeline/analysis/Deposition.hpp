@@ -26,8 +26,19 @@ struct Deposit {
     Vec2 maxAt{0, 0};             // centre of the deepest cell
 };
 
-// Weights of nodata centres are dropped and the rest renormalised, so particles along
-// the edge of the valid area keep their volume (as Heightfield::ground does).
+// The cells that take a share of a particle at p: the bilinear (cloud-in-cell) weights
+// of the four surrounding centres, nodata centres dropped and the rest renormalised, so
+// particles along the edge of the valid area keep their volume (as Heightfield::ground
+// does). count = 0 off the grid or where all four centres are nodata.
+struct CellShares {
+    int count = 0;
+    int i[4], j[4];
+    double w[4];  // sum to 1 when count > 0
+};
+CellShares cellShares(const Heightfield& dem, Vec2 p);
+
+// Volumes may be negative (material taken away, e.g. the pre-event sediment bed
+// subtracted from the final one): the raster is then the net change.
 Deposit depositFromParticles(const Heightfield& dem, const DepositParticles& particles);
 
 // Volume of the deposit inside a polygon zone (cells whose centre lies inside, even-odd

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <stdexcept>
 
 namespace sabo::analysis {
 
@@ -31,6 +32,16 @@ MonitorSample monitorSample(double time, const Spheres& grains, const Spheres& s
     m.erosionDepth = initialBed - bed;
     m.flowDepth = m.flowTop ? std::max(0.0, *m.flowTop - bed) : 0.0;
     return m;
+}
+
+std::optional<double> stabilisationTime(const std::vector<double>& times, const std::vector<double>& values,
+                                        double tolerance) {
+    if (times.size() != values.size()) throw std::invalid_argument("stabilisationTime: times and values differ in length");
+    if (values.size() < 2) return std::nullopt;
+    std::size_t first = values.size() - 1;
+    while (first > 0 && std::abs(values[first - 1] - values.back()) <= tolerance) --first;
+    if (first == values.size() - 1) return std::nullopt;
+    return times[first];
 }
 
 }  // namespace sabo::analysis

@@ -34,4 +34,10 @@ struct MonitorSample {
 MonitorSample monitorSample(double time, const Spheres& grains, const Spheres& slurry, Vec2 at, double radius,
                             double initialBed, double groundBelow);
 
+// When a history settles: the earliest sample time from which every later value stays
+// within `tolerance` of the last one. nullopt when only the last sample does (still
+// changing at the end of the run) or the series is empty.
+std::optional<double> stabilisationTime(const std::vector<double>& times, const std::vector<double>& values,
+                                        double tolerance);
+
 }  // namespace sabo::analysis

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <stdexcept>
 
 namespace sabo::draw {
 
@@ -42,6 +43,29 @@ void text(cairo_t* cr, const std::string& s, double x, double y, double size, Rg
     }
     setColour(cr, colour);
     cairo_fill(cr);
+}
+
+Canvas whiteCanvas(const PreviewLayout& l) {
+    Surface surface(cairo_image_surface_create(CAIRO_FORMAT_ARGB32, l.width, l.height));
+    Context ctx(cairo_create(surface.get()));
+    cairo_set_source_rgb(ctx.get(), 1, 1, 1);
+    cairo_paint(ctx.get());
+    return {std::move(surface), std::move(ctx)};
+}
+
+void writePng(const Canvas& c, const std::filesystem::path& pngPath) {
+    namespace fs = std::filesystem;
+    if (cairo_status(c.cr()) != CAIRO_STATUS_SUCCESS)
+        throw std::runtime_error(fmt::format("{}: drawing failed: {}", pngPath.string(),
+                                             cairo_status_to_string(cairo_status(c.cr()))));
+    const fs::path tmp = pngPath.parent_path() / (pngPath.stem().string() + ".partial.png");
+    const cairo_status_t st = cairo_surface_write_to_png(c.surface.get(), tmp.string().c_str());
+    if (st != CAIRO_STATUS_SUCCESS) {
+        std::error_code ec;
+        fs::remove(tmp, ec);
+        throw std::runtime_error(fmt::format("{}: cannot write PNG: {}", tmp.string(), cairo_status_to_string(st)));
+    }
+    fs::rename(tmp, pngPath);
 }
 
 }  // namespace sabo::draw

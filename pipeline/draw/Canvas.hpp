@@ -5,6 +5,7 @@
 
 #include <cairo.h>
 
+#include <filesystem>
 #include <memory>
 #include <string>
 #include <vector>
@@ -26,6 +27,17 @@ struct CairoDeleter {
 };
 using Context = std::unique_ptr<cairo_t, CairoDeleter>;
 using Surface = std::unique_ptr<cairo_surface_t, CairoDeleter>;
+
+// A white image of the layout's size to draw a map on.
+struct Canvas {
+    Surface surface;
+    Context context;
+    cairo_t* cr() const { return context.get(); }
+};
+Canvas whiteCanvas(const PreviewLayout& layout);
+// Writes the canvas to `pngPath` under a temporary name, renamed at the end. Throws
+// std::runtime_error naming the file when drawing or writing failed.
+void writePng(const Canvas& canvas, const std::filesystem::path& pngPath);
 
 inline void setColour(cairo_t* cr, Rgb c, double alpha = 1) { cairo_set_source_rgba(cr, c.r, c.g, c.b, alpha); }
 

@@ -1,0 +1,184 @@
+#include "pipeline/analysis/RunAnalysis.hpp"
+
+#include "pipeline/analysis/Erosion.hpp"
+#include "pipeline/analysis/RunHistories.hpp"
+#include "terrain/Error.hpp"
+#include "terrain/Raster.hpp"
+
+#include <fmt/format.h>
+#include <spdlog/spdlog.h>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+namespace sabo::analysis {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// Material of a frame as deposit particles; `keep` selects, `sign` subtracts.
+void appendDeposit(DepositParticles& d, const Frame& f, double bulkFactor, double sign,
+                   const std::function<bool(std::size_t)>& keep) {
+    for (std::size_t k = 0; k < f.size(); ++k)
+        if (keep(k)) {
+            d.position.push_back(f.plan[k]);
+            d.volume.push_back(sign * bulkFactor * f.volume[k]);
+        }
+}
+
+const Zone& polygonZone(const ZoneSet& zones, const std::string& name, const std::string& what) {
+    const Zone* z = zones.find(name);
+    if (!z) {
+        std::vector<std::string> have;
+        for (const auto& x : zones.zones) have.push_back(x.name);
+        throw InputError(fmt::format("{}: {} '{}' is not in the terrain's zones (zones there: {})", zones.source,
+                                     what, name, fmt::join(have, ", ")));
+    }
+    if (z->kind != GeometryKind::Polygon)
+        throw InputError(fmt::format("{}: {} '{}' is a {}, expected a polygon", zones.source, what, name,
+                                     toString(z->kind)));
+    return *z;
+}
+
+bool insideAny(const std::vector<const Zone*>& zones, Vec2 p) {
+    for (const Zone* z : zones)
+        if (insidePolygon(z->rings, p)) return true;
+    return false;
+}
+
+MassBalance massBalance(const Heightfield& dem, const Frame& s0, const Frame& s1, const Frame& g0, const Frame& g1,
+                        double restSpeed, MassBalance m = {}) {
+    auto account = [&](const Frame& first, const Frame& last, std::size_t& removed) {
+        std::map<std::int64_t, double> initial;
+        for (std::size_t k = 0; k < first.size(); ++k) initial[first.id[k]] = first.mass[k];
+        m.released += first.totalMass();
+        for (std::size_t k = 0; k < last.size(); ++k) {
+            initial.erase(last.id[k]);
+            if (cellShares(dem, last.plan[k]).count == 0) m.left += last.mass[k];
+            else if (last.speed[k] < restSpeed) m.deposited += last.mass[k];
+            else m.moving += last.mass[k];
+        }
+        for (const auto& [id, mass] : initial) m.left += mass;
+        removed = initial.size();
+    };
+    account(s0, s1, m.removedParticles);
+    account(g0, g1, m.removedGrains);
+    for (double v : s0.volume) m.releasedSlurryVolume += v;
+    return m;
+}
+
+void readSimulateMaxima(const SimulateRun& run, const Heightfield& dem, RunAnalysis& a) {
+    std::vector<std::string> used;
+    for (auto [file, map] : {std::pair{"max_flow_depth.tif", &a.hazards.maxDepth}, {"max_speed.tif", &a.hazards.maxSpeed}}) {
+        const fs::path p = run.dir / file;
+        if (!fs::is_regular_file(p)) continue;
+        Heightfield h = readRaster(p);
+        const GridSpec &g = h.grid(), &d = dem.grid();
+        if (g.nx != d.nx || g.ny != d.ny || std::abs(g.xmin - d.xmin) > 1e-6 || std::abs(g.ymax - d.ymax) > 1e-6 ||
+            std::abs(g.cell - d.cell) > 1e-9)
+            throw InputError(fmt::format("{}: grid {} x {} at ({}, {}) cell {} differs from the DEM's {} x {} at ({}, {}) "
+                                         "cell {}; expected simulate's maxima on the DEM grid",
+                                         p.string(), g.nx, g.ny, g.xmin, g.ymax, g.cell, d.nx, d.ny, d.xmin, d.ymax, d.cell));
+        *map = std::move(h);
+        used.push_back(file);
+    }
+    a.hazardSource = used.empty()
+                         ? fmt::format("maxima over the {} snapshots (simulate wrote no per-step maxima)", a.snapshots)
+                         : fmt::format("{} from simulate (per-step maxima); the rest over the {} snapshots",
+                                       fmt::join(used, ", "), a.snapshots);
+}
+
+}  // namespace
+
+RunAnalysis analyseRun(const TerrainData& terrain, const SimulateRun& run, const AnalysisSettings& s,
+                       const std::vector<FieldDeposit>& fieldDeposits, std::optional<double> observedEntrained) {
+    const Heightfield& dem = terrain.dem;
+    RunAnalysis a;
+    a.scenario = run.scenario;
+    a.snapshots = run.particleSnapshots.size();
+    a.grainsSimulated = run.grainsSimulated();
+    std::vector<const Zone*> zones;
+    for (const auto& n : s.zones) zones.push_back(&polygonZone(terrain.zones, n, "analysis zone"));
+    for (const auto& f : fieldDeposits) polygonZone(terrain.zones, f.zone, "analyse.field.deposit_zones:");
+    const std::vector<const Zone*> sediments = terrain.zones.withRole(ZoneRole::Sediment);
+    const double bulk = 1.0 / (1.0 - s.bedPorosity);
+
+    // One pass over the snapshots: hazard maxima and the per-snapshot histories.
+    const Frame seeded = run.grains(0);
+    const Frame noGrains;
+    const Frame& grains0 = a.grainsSimulated ? seeded : noGrains;  // an unsimulated bed never moves: left out
+    HazardAccumulator hazards(dem, s.hazardMinDepth, bulk, grains0);
+    SnapshotHistories histories(terrain, s, grains0);
+    Frame slurry0, slurryEnd, grainsEnd = grains0;
+    for (std::size_t k = 0; k < a.snapshots; ++k) {
+        Frame f = run.particles(k);
+        Frame g = a.grainsSimulated ? run.grains(k) : Frame{};
+        hazards.add(f, g);
+        histories.add(f, g);
+        if (k == 0) slurry0 = f;
+        if (k + 1 == a.snapshots) {
+            a.endTime = f.time;
+            slurryEnd = std::move(f);
+            if (a.grainsSimulated) grainsEnd = std::move(g);
+        }
+    }
+    a.hazards = hazards.maps();
+    readSimulateMaxima(run, dem, a);
+
+    // Deposit: material at rest at the end minus the pre-event bed; and all material.
+    DepositParticles atRest, all;
+    auto everything = [](std::size_t) { return true; };
+    appendDeposit(atRest, slurryEnd, 1.0, 1.0, [&](std::size_t k) { return slurryEnd.speed[k] < s.restSpeed; });
+    appendDeposit(atRest, grainsEnd, bulk, 1.0, [&](std::size_t k) { return grainsEnd.speed[k] < s.restSpeed; });
+    appendDeposit(all, slurryEnd, 1.0, 1.0, everything);
+    appendDeposit(all, grainsEnd, bulk, 1.0, everything);
+    for (DepositParticles* d : {&atRest, &all}) appendDeposit(*d, grains0, bulk, -1.0, everything);
+    a.deposit = depositFromParticles(dem, atRest);
+    a.material = depositFromParticles(dem, all);
+    for (const Zone* z : zones) a.zones.push_back({z->name, volumeInZone(a.deposit, *z), volumeInZone(a.material, *z)});
+    a.mass = massBalance(dem, slurry0, slurryEnd, grains0, grainsEnd, s.restSpeed);
+
+    // Takahashi inversion and the entrained volume three ways.
+    auto slope = [&](const std::string& name) {
+        const auto v = terrain.zones.find(name)->optionalNumber("bed_slope");
+        if (!v) a.entrainment.zonesWithoutSlope.push_back(name);
+        return v.value_or(0.0);
+    };
+    std::vector<ZoneDeposit> simulated;
+    for (const auto& z : a.zones) simulated.push_back({z.zone, slope(z.zone), z.deposited});
+    a.entrainment.simulated = invert(simulated, s.takahashi);
+    if (!fieldDeposits.empty()) {
+        std::vector<ZoneDeposit> field;
+        for (const auto& f : fieldDeposits) field.push_back({f.zone, slope(f.zone), f.volume});
+        a.entrainment.field = invert(field, s.takahashi);
+    }
+    std::sort(a.entrainment.zonesWithoutSlope.begin(), a.entrainment.zonesWithoutSlope.end());
+    a.entrainment.zonesWithoutSlope.erase(
+        std::unique(a.entrainment.zonesWithoutSlope.begin(), a.entrainment.zonesWithoutSlope.end()),
+        a.entrainment.zonesWithoutSlope.end());
+    a.entrainment.observed = observedEntrained;
+    a.entrainment.grainsSeeded = seeded.size();
+    if (a.grainsSimulated) {
+        std::map<std::int64_t, std::size_t> endIndex;
+        for (std::size_t k = 0; k < grainsEnd.size(); ++k) endIndex[grainsEnd.id[k]] = k;
+        double solid = 0;
+        for (std::size_t k = 0; k < seeded.size(); ++k) {
+            if (!insideAny(sediments, seeded.plan[k])) continue;
+            const auto it = endIndex.find(seeded.id[k]);
+            if (it == endIndex.end() || !insideAny(sediments, grainsEnd.plan[it->second])) {
+                solid += seeded.volume[k];
+                ++a.entrainment.grainsLeft;
+            }
+        }
+        a.entrainment.grainsLeftSolid = solid;
+    }
+
+    a.monitors = histories.monitors(run.probes);
+    a.front = histories.front(run.probes);
+    a.forces = forceHistories(run);
+    return a;
+}
+
+}  // namespace sabo::analysis

@@ -1,0 +1,365 @@
+// `pipeline analyse` end to end on the synthetic valley (SyntheticCase.hpp): build-terrain
+// runs for real, then the simulate outputs are written by hand with known answers —
+// boxes of slurry at rest in the two analysis zones, a moving block, two layers of grains
+// taken off the bed around the monitor and laid down in the deposition zone, a particle
+// removed and one off the DEM, wall forces and a front of known shape in probes.csv, and a
+// second scenario whose front moves at a constant speed in the snapshots. The analysis must
+// return those numbers; bad inputs exit 2 naming what is wrong.
+#include "SyntheticCase.hpp"
+#include "solver/io/Hdf5.hpp"
+#include "solver/io/Snapshot.hpp"
+#include "terrain/Raster.hpp"
+
+#include <catch2/catch.hpp>
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <fstream>
+#include <iostream>
+#include <numbers>
+
+using namespace sabo;
+using namespace sabo::test;
+namespace fs = std::filesystem;
+namespace h5 = sabo::solver::io::hdf5;
+
+namespace {
+
+constexpr double kRho = 1650, kD = 0.5, kR = 0.25, kPorosity = 0.6;  // slurry, lattice, grain radius
+const double kC = kX0 + 150;                                        // thalweg x
+const double kGrainVolume = 4.0 / 3.0 * std::numbers::pi * kR * kR * kR;
+
+struct Body {  // plan positions (CRS) with thickness, speed
+    std::vector<std::array<double, 3>> x;  // CRS x, y, z
+    std::vector<double> volume, speed;
+};
+// One particle per kD x kD column over [x0, x1] x [y0, y1] carrying `thick` m of slurry.
+void slab(Body& b, double x0, double x1, double y0, double y1, double thick, double speed) {
+    for (double x = x0 + kD / 2; x < x1; x += kD)
+        for (double y = y0 + kD / 2; y < y1; y += kD) {
+            b.x.push_back({x, y, valley(x, y) + 0.5});
+            b.volume.push_back(thick * kD * kD);
+            b.speed.push_back(speed);
+        }
+}
+
+void writeParticles(const fs::path& file, const Body& b, const std::vector<std::int64_t>& ids, double t, Vec2 origin) {
+    solver::Particles p;
+    for (std::size_t k = 0; k < b.x.size(); ++k) {
+        p.add({b.x[k][0] - origin.x, b.x[k][1] - origin.y, b.x[k][2]}, {0, -b.speed[k], 0}, kRho * b.volume[k], kRho, 0);
+        p.id.back() = ids[k];
+    }
+    solver::io::writeSnapshot(file, p, t, static_cast<std::int64_t>(t * 100), 3, {"slurry"});
+}
+
+// Grain snapshot as the coupling's contract has it (snapshots/grains_NNNNNN.h5).
+void writeGrains(const fs::path& file, const std::vector<std::array<double, 3>>& x, double t, Vec2 origin) {
+    const std::size_t n = x.size();
+    std::vector<double> pos, radius(n, kR), mass(n, 2650 * kGrainVolume);
+    std::vector<float> vel(3 * n, 0.0f);
+    std::vector<std::int64_t> id;
+    for (std::size_t k = 0; k < n; ++k) {
+        pos.insert(pos.end(), {x[k][0] - origin.x, x[k][1] - origin.y, x[k][2]});
+        id.push_back(static_cast<std::int64_t>(k));
+    }
+    const h5::File f = h5::File::create(file);
+    f.root().write("position", pos.data(), {n, 3});
+    f.root().write("velocity", vel.data(), {n, 3});
+    f.root().write("radius", radius);
+    f.root().write("mass", mass);
+    f.root().write("id", id);
+    f.root().setAttribute("time", t);
+}
+
+void writeSummary(const fs::path& dir, Vec2 origin, const std::vector<std::string>& parts, const std::string& scenario) {
+    const nlohmann::json s = {{"local_origin", {{"x_m", origin.x}, {"y_m", origin.y}}},
+                              {"parts", parts}, {"scenario", scenario}, {"end_time_s", 2.0}};
+    std::ofstream(dir / "summary.json") << s.dump(2);
+}
+
+// Grains: 4 layers on a kD lattice over 10 x 10 m around the monitor (c, y0 + 190);
+// ids 0..799 are the two top layers, later laid in the deposition zone.
+std::vector<std::array<double, 3>> bed(bool eroded) {
+    std::vector<std::array<double, 3>> g;
+    for (int layer = 3; layer >= 0; --layer)
+        for (double x = kC - 5 + kR; x < kC + 5; x += 2 * kR)
+            for (double y = kY0 + 185 + kR; y < kY0 + 195; y += 2 * kR) {
+                const double z = valley(x, y) - 2 + kR + 2 * kR * layer;
+                if (eroded && layer >= 2) {  // two layers of 400 grains each → 10 x 10 m in two layers
+                    const double dx = x - (kC - 5), dy = y - (kY0 + 185);
+                    g.push_back({kC + 20 + dx, kY0 + 60 + dy, valley(kC + 20 + dx, kY0 + 60 + dy) + kR + 2 * kR * (layer - 2)});
+                } else {
+                    g.push_back({x, y, z});
+                }
+            }
+    return g;
+}
+
+struct Fixture {
+    ScratchDir dir{"analyse"};
+    fs::path caseFile, out;
+    Vec2 origin;
+    std::string log;
+
+    Fixture() {
+        SyntheticCase sc(dir);
+        sc.caseExtra = "[analyse.field]\nreleased_volume_m3 = 1500.0\nentrained_solid_volume_m3 = 100.0\n"
+                       "deposit_zones = [\"intercept\", \"deposition\"]\ndeposit_volumes_m3 = [400.0, 500.0]\n"
+                       "max_erosion_depth_m = [1.0, 1.5]\n"
+                       "[[scenario]]\nname = \"no_dam\"\nremove_structures = [\"check_dam\"]\n";
+        caseFile = sc.write();
+        out = dir / "run";
+        const auto bt = runPipeline("build-terrain --case " + caseFile.string() + " --out " + out.string(), dir / "bt.log");
+        REQUIRE(bt.exitCode == 0);
+        const Heightfield dem = readRaster(out / "terrain" / "dem.tif");
+        origin = {dem.grid().xmin, dem.grid().ymin()};
+        writeBaseRun();
+        writeNoDamRun();
+    }
+
+    // Final state: intercept box 20 x 20 m x 1 m at rest (400 m3), deposition box 30 x 20 m
+    // x 0.5 m at rest (300 m3), a moving 20 x 20 m x 0.5 m block at 5 m/s in the deposition
+    // zone (200 m3), one particle off the DEM; one more (the last id) removed.
+    void writeBaseRun() {
+        const fs::path sim = out / "simulate";
+        fs::create_directories(sim / "snapshots");
+        Body end;
+        slab(end, kC - 10, kC + 10, kY0 + 110, kY0 + 130, 1.0, 0);
+        slab(end, kC - 20, kC + 10, kY0 + 30, kY0 + 50, 0.5, 0);
+        slab(end, kC - 50, kC - 30, kY0 + 70, kY0 + 90, 0.5, 5.0);
+        end.x.push_back({kX0 - 100, kY0 + 100, 50});
+        end.volume.push_back(0.25), end.speed.push_back(0);
+        std::vector<std::int64_t> ids(end.x.size());
+        for (std::size_t k = 0; k < ids.size(); ++k) ids[k] = static_cast<std::int64_t>(k);
+        // At t = 0 everything (and the particle removed later) sits in the source zone at rest.
+        Body start = end;
+        start.x.push_back({0, 0, 0}), start.volume.push_back(0.25), start.speed.push_back(0);
+        for (std::size_t k = 0; k < start.x.size(); ++k) {
+            const double x = kC - 25 + 0.5 * static_cast<double>(k % 100), y = kY0 + 245 + 0.5 * static_cast<double>(k / 100 % 80);
+            start.x[k] = {x, y, valley(x, y) + 1};
+            start.speed[k] = 0;
+        }
+        auto startIds = ids;
+        startIds.push_back(static_cast<std::int64_t>(ids.size()));
+        writeParticles(sim / "snapshots" / "particles_000000.h5", start, startIds, 0.0, origin);
+        writeParticles(sim / "snapshots" / "particles_000001.h5", start, startIds, 1.0, origin);
+        writeParticles(sim / "snapshots" / "particles_000002.h5", end, ids, 2.0, origin);
+        writeGrains(sim / "snapshots" / "grains_000000.h5", bed(false), 0.0, origin);
+        writeGrains(sim / "snapshots" / "grains_000001.h5", bed(true), 1.0, origin);
+        writeGrains(sim / "snapshots" / "grains_000002.h5", bed(true), 2.0, origin);
+        writeSummary(sim, origin, {"terrain", "check_dam", "building_1"}, "");
+        // Probes: front s = 150 + 10 t + 5 t^2, dam force 4000 t (2 - t) N along x with 300 N up.
+        std::ofstream p(sim / "probes.csv");
+        p << "time_s,step,dt_s,dt_criterion,kinetic_energy_J,terrain_fx_N,terrain_fy_N,terrain_fz_N,check_dam_fx_N,"
+             "check_dam_fy_N,check_dam_fz_N,building_1_fx_N,building_1_fy_N,building_1_fz_N,max_speed_m_s,"
+             "front_chainage_m,MP_flow_depth_m\n";
+        const double depth[] = {0, 0.2, 0.8, 0.5, 0.1};
+        for (int k = 0; k <= 4; ++k) {
+            const double t = 0.5 * k;
+            p << t << ',' << k << ",0.001,cfl,0,0,0,0," << 4000 * t * (2 - t) << ",0,300,0,0,0,5,"
+              << 150 + 10 * t + 5 * t * t << ',' << depth[k] << '\n';
+        }
+    }
+
+    // No dam, SPH only, new force naming, no front column: a block 20 m long on the
+    // thalweg moving at 8 m/s, tracked from the snapshots.
+    void writeNoDamRun() {
+        const fs::path sim = out / "simulate-no_dam";
+        fs::create_directories(sim / "snapshots");
+        for (int k = 0; k <= 4; ++k) {
+            const double t = 0.5 * k, front = 50 + 8 * t;  // chainage from the thalweg's head at y0 + 290
+            Body b;
+            slab(b, kC - 2, kC + 2, kY0 + 290 - front, kY0 + 290 - front + 20, 0.5, 8.0);
+            std::vector<std::int64_t> ids(b.x.size());
+            for (std::size_t i = 0; i < ids.size(); ++i) ids[i] = static_cast<std::int64_t>(i);
+            writeParticles(sim / "snapshots" / fmt::format("particles_{:06d}.h5", k), b, ids, t, origin);
+        }
+        writeSummary(sim, origin, {"terrain", "building_1"}, "no_dam");
+        std::ofstream p(sim / "probes.csv");
+        p << "time_s,building_1_slurry_fx_N,building_1_slurry_fy_N,building_1_slurry_fz_N,building_1_debris_fx_N,"
+             "building_1_debris_fy_N,building_1_debris_fz_N\n";
+        for (int k = 0; k <= 4; ++k) {
+            const double t = 0.5 * k;
+            p << t << ',' << 100 * t << ",0,0,0," << 50 * t * t << ",0\n";
+        }
+    }
+
+    PipelineRun analyse(const std::string& extra = "") const {
+        return runPipeline("analyse --case " + caseFile.string() + " --out " + out.string() + " " + extra,
+                           dir / "analyse.log");
+    }
+};
+
+Fixture& fixture() {
+    static Fixture f;
+    return f;
+}
+
+nlohmann::json readJson(const fs::path& p) {
+    std::ifstream in(p);
+    return nlohmann::json::parse(in);
+}
+
+const nlohmann::json& byKey(const nlohmann::json& list, const char* key, const std::string& value) {
+    for (const auto& e : list)
+        if (e[key] == value) return e;
+    throw std::logic_error("no entry " + value);
+}
+
+}  // namespace
+
+TEST_CASE("analyse reports the known deposit, mass balance, erosion, front and forces", "[analyse]") {
+    Fixture& f = fixture();
+    const auto r = f.analyse();
+    INFO(r.output);
+    REQUIRE(r.exitCode == 0);
+    const fs::path a = f.out / "analyse";
+    const auto s = readJson(a / "summary.json");
+
+    // Deposit: the moved grains' bulk is 800 x grain volume / (1 - n).
+    const double grainsBulk = 800 * kGrainVolume / (1 - kPorosity);
+    const auto& zi = byKey(s["zones"], "zone", "intercept");
+    const auto& zd = byKey(s["zones"], "zone", "deposition");
+    std::cout << "analyse: intercept " << zi["deposited_m3"] << " m3 (exact 400), deposition " << zd["deposited_m3"]
+              << " m3 (exact " << 300 + grainsBulk << "), present " << zd["present_m3"] << " (exact "
+              << 500 + grainsBulk << ")\n";
+    // Zone volumes sum the raster's float32 depths: 1e-7 relative per cell.
+    CHECK(zi["deposited_m3"].get<double>() == Approx(400).epsilon(1e-6));
+    CHECK(zd["deposited_m3"].get<double>() == Approx(300 + grainsBulk).epsilon(1e-6));
+    CHECK(zd["present_m3"].get<double>() == Approx(500 + grainsBulk).epsilon(1e-6));
+    // The net deposit: slurry at rest only (the grains moved within the raster), plus nothing
+    // for the particle off the DEM.
+    CHECK(s["deposit"]["volume_m3"].get<double>() == Approx(700).epsilon(1e-9));
+    CHECK(s["deposit"]["off_terrain_m3"].get<double>() == Approx(0.25));
+    // Deepest: the two laid grain layers, 32 grains per 2 m cell.
+    CHECK(s["deposit"]["max_depth_m"].get<double>() == Approx(32 * kGrainVolume / (1 - kPorosity) / 4).epsilon(1e-6));
+    const double mx = s["deposit"]["max_at"][0], my = s["deposit"]["max_at"][1];
+    CHECK((mx > kC + 20 && mx < kC + 30 && my > kY0 + 60 && my < kY0 + 70));
+
+    const Heightfield dem = readRaster(f.out / "terrain" / "dem.tif");
+    const Heightfield dep = readRaster(a / "deposit_depth.tif");
+    REQUIRE(dep.nx() == dem.nx());
+    REQUIRE(dep.ny() == dem.ny());
+    CHECK(dep.grid().xmin == dem.grid().xmin);
+    CHECK(dep.crs().name() == dem.crs().name());
+    const int i = static_cast<int>((kC - dem.grid().xmin) / dem.cell()),
+              j = static_cast<int>((dem.grid().ymax - (kY0 + 120)) / dem.cell());
+    CHECK(dep.at(i, j) == Approx(1.0).epsilon(1e-5));  // inside the intercept box
+    const int je = static_cast<int>((dem.grid().ymax - (kY0 + 190)) / dem.cell());
+    CHECK(dep.at(i, je) == Approx(-2 * 16 * kGrainVolume / (1 - kPorosity) / 4).epsilon(1e-5));  // eroded bed
+
+    // Mass balance.
+    const double slurryMass = kRho * (400 + 300 + 200 + 0.25 + 0.25), grainMass = 1600 * 2650 * kGrainVolume;
+    const auto& m = s["mass_balance"];
+    CHECK(m["released_kg"].get<double>() == Approx(slurryMass + grainMass).epsilon(1e-9));
+    CHECK(m["deposited_kg"].get<double>() == Approx(kRho * 700 + grainMass).epsilon(1e-9));
+    CHECK(m["moving_kg"].get<double>() == Approx(kRho * 200).epsilon(1e-9));
+    CHECK(m["left_kg"].get<double>() == Approx(kRho * 0.5).epsilon(1e-9));
+    CHECK(std::abs(m["residual_kg"].get<double>()) < 1e-6 * slurryMass);
+    CHECK(m["removed_particles"] == 1);
+
+    // Erosion at MP: two 0.5 m layers gone at t = 1 s and stable from then on.
+    const auto& mp = byKey(s["monitors"], "name", "MP");
+    CHECK(mp["max_erosion_depth_m"]["value"].get<double>() == Approx(1.0).epsilon(1e-9));
+    CHECK(mp["max_erosion_depth_m"]["time_s"].get<double>() == 1.0);
+    CHECK(mp["erosion_stable_from_s"].get<double>() == 1.0);
+    CHECK(mp["max_flow_depth_m"]["value"].get<double>() == Approx(0.8));
+    CHECK(mp["max_flow_depth_m"]["time_s"].get<double>() == Approx(1.0));
+
+    // Takahashi with build-terrain's bed slopes (the valley falls at 0.2).
+    const auto& tk = s["takahashi"];
+    double expected = 0, field = 0;
+    for (const auto& z : tk["simulated"]["zones"]) {
+        const double slope = z["bed_slope"];
+        CHECK(slope == Approx(0.2).margin(0.01));
+        const double c = 1000 * slope / (1650 * (std::tan(31 * M_PI / 180) - slope));
+        CHECK(z["concentration"].get<double>() == Approx(c).epsilon(1e-9));
+        expected += c * z["deposited_m3"].get<double>();
+        field += c * (z["zone"] == "intercept" ? 400.0 : 500.0);
+    }
+    CHECK(tk["simulated"]["entrained_solid_m3"].get<double>() == Approx(expected).epsilon(1e-9));
+    CHECK(tk["field"]["entrained_solid_m3"].get<double>() == Approx(field).epsilon(1e-9));
+    CHECK(tk["observed_entrained_m3"].get<double>() == 100.0);
+    CHECK(tk["grains_left_sediment"] == 800);
+    CHECK(tk["grains_left_sediment_solid_m3"].get<double>() == Approx(800 * kGrainVolume).epsilon(1e-9));
+
+    // Front from probes: s = 150 + 10 t + 5 t^2; last sample one-sided (190 - 176.25) / 0.5.
+    const auto& fr = s["front"];
+    CHECK(fr["source"] == "probes.csv");
+    CHECK(fr["peak_velocity_m_s"]["value"].get<double>() == Approx(27.5));
+    CHECK(fr["peak_chainage_m"].get<double>() == Approx(190));
+    CHECK(fr["dam_chainage_m"].get<double>() == Approx(190).margin(0.5));
+    CHECK(fr["peak_at_dam"] == true);
+
+    // Forces: dam peak at t = 1 s, resultant with the 300 N vertical part.
+    const auto& dam = byKey(s["forces"], "part", "check_dam");
+    CHECK(dam["phase"] == "slurry");
+    CHECK(dam["peak_N"]["value"].get<double>() == Approx(std::hypot(4000.0, 300.0)));
+    CHECK(dam["peak_N"]["time_s"].get<double>() == 1.0);
+    CHECK(dam["peak_horizontal_N"]["value"].get<double>() == Approx(4000.0));
+
+    // Hazard maps: the moving block (5 m/s, 1650 kg/m3) sets speed and pressure.
+    CHECK(s["hazard_maps"]["max_speed_m_s"].get<double>() == Approx(5.0).epsilon(1e-5));
+    CHECK(s["hazard_maps"]["max_pressure_Pa"].get<double>() == Approx(kRho * 25).epsilon(1e-5));
+    for (const char* tif : {"max_flow_depth.tif", "max_speed.tif", "max_pressure.tif"}) CHECK(fs::is_regular_file(a / tif));
+
+    // Scenario comparison: the no_dam run, front tracked in its snapshots at 8 m/s.
+    REQUIRE(s["scenarios"].size() == 2);
+    const auto& nd = byKey(s["scenarios"], "scenario", "no_dam");
+    CHECK(nd["front"]["source"] == "snapshots");
+    CHECK(nd["front"]["peak_velocity_m_s"]["value"].get<double>() == Approx(8.0).epsilon(1e-6));
+    CHECK(nd["front"]["peak_at_dam"] == false);
+    const auto& slurry = byKey(nd["forces"], "phase", "slurry");
+    const auto& debris = byKey(nd["forces"], "phase", "debris");
+    CHECK(slurry["peak_N"]["value"].get<double>() == Approx(200.0));
+    CHECK(debris["peak_N"]["value"].get<double>() == Approx(200.0));
+    CHECK(debris["peak_N"]["time_s"].get<double>() == 2.0);
+
+    // Report and figures.
+    std::ifstream rep(a / "report.md");
+    std::stringstream text;
+    text << rep.rdbuf();
+    CHECK_THAT(text.str(), Catch::Contains("Takahashi") && Catch::Contains("no_dam") &&
+                               Catch::Contains("Figures against the field observations"));
+    CHECK(fs::is_regular_file(a / "figures" / "deposit_map.png"));
+    if (s["outputs"]["figures_problem"] == "")
+        for (const char* png : {"zone_volumes", "erosion", "front", "forces", "scenarios"})
+            CHECK(fs::is_regular_file(a / "figures" / (std::string(png) + ".png")));
+    else
+        WARN("gnuplot figures not drawn: " << s["outputs"]["figures_problem"]);
+    CHECK_FALSE(fs::exists(f.out / "analyse.partial"));
+}
+
+TEST_CASE("analyse rejects bad input with the file, what and what is expected", "[analyse]") {
+    Fixture& f = fixture();
+    SECTION("a zone absent from the terrain") {
+        const auto r = f.analyse("--set 'analyse.zones=[\"intercept\", \"nowhere\"]'");
+        CHECK(r.exitCode == 2);
+        CHECK_THAT(r.output, Catch::Contains("zones.gpkg") && Catch::Contains("'nowhere' is not in the terrain's zones"));
+    }
+    SECTION("a run that was not simulated") {
+        const auto r = f.analyse("--scenario no_such");
+        CHECK(r.exitCode == 2);
+        CHECK_THAT(r.output, Catch::Contains("no_such"));
+    }
+    SECTION("missing snapshots") {
+        const fs::path copy = f.dir / "gap";
+        fs::create_directories(copy);
+        fs::copy(f.out / "terrain", copy / "terrain", fs::copy_options::recursive);
+        const auto none = runPipeline("analyse --case " + f.caseFile.string() + " --out " + copy.string(), f.dir / "gap.log");
+        CHECK(none.exitCode == 2);
+        CHECK_THAT(none.output, Catch::Contains("simulate: not found; run `pipeline simulate"));
+        fs::copy(f.out / "simulate", copy / "simulate", fs::copy_options::recursive);
+        fs::remove(copy / "simulate" / "snapshots" / "particles_000001.h5");
+        const auto gap = runPipeline("analyse --case " + f.caseFile.string() + " --out " + copy.string(), f.dir / "gap.log");
+        CHECK(gap.exitCode == 2);
+        CHECK_THAT(gap.output, Catch::Contains("particles_000001.h5 is missing"));
+        CHECK_FALSE(fs::exists(copy / "analyse"));
+    }
+    SECTION("field deposits without a volume each") {
+        const auto r = f.analyse("--set 'analyse.field.deposit_volumes_m3=[1.0]'");
+        CHECK(r.exitCode == 2);
+        CHECK_THAT(r.output, Catch::Contains("deposit_zones has 2 names but deposit_volumes_m3 1"));
+    }
+}
