@@ -8,8 +8,9 @@
 //   pressure = (mass / bulk volume in the cell) x speed^2
 // Speed and pressure count only where the depth reaches `minDepth`, so a lone splash
 // does not set a cell's maximum. Snapshots sample the run at output_interval: a peak
-// between two of them is missed (simulate's own per-step maxima, when it writes them,
-// are preferred for depth and speed).
+// between two of them is missed: the maps simulate writes itself at every probe row
+// (pipeline/HazardMaxima.hpp; speed and pressure there are the fastest particle's) are
+// preferred when the run has them.
 #include "pipeline/analysis/SimulateRun.hpp"
 #include "terrain/Heightfield.hpp"
 

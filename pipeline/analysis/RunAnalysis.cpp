@@ -1,5 +1,6 @@
 #include "pipeline/analysis/RunAnalysis.hpp"
 
+#include "pipeline/HazardMaxima.hpp"
 #include "pipeline/analysis/Erosion.hpp"
 #include "pipeline/analysis/RunHistories.hpp"
 #include "terrain/Error.hpp"
@@ -71,7 +72,10 @@ MassBalance massBalance(const Heightfield& dem, const Frame& s0, const Frame& s1
 
 void readSimulateMaxima(const SimulateRun& run, const Heightfield& dem, RunAnalysis& a) {
     std::vector<std::string> used;
-    for (auto [file, map] : {std::pair{"max_flow_depth.tif", &a.hazards.maxDepth}, {"max_speed.tif", &a.hazards.maxSpeed}}) {
+    const auto& names = HazardMaxima::fileNames();  // depth, speed, pressure
+    Heightfield* maps[] = {&a.hazards.maxDepth, &a.hazards.maxSpeed, &a.hazards.maxPressure};
+    for (std::size_t k = 0; k < names.size(); ++k) {
+        const std::string& file = names[k];
         const fs::path p = run.dir / file;
         if (!fs::is_regular_file(p)) continue;
         Heightfield h = readRaster(p);
@@ -81,13 +85,14 @@ void readSimulateMaxima(const SimulateRun& run, const Heightfield& dem, RunAnaly
             throw InputError(fmt::format("{}: grid {} x {} at ({}, {}) cell {} differs from the DEM's {} x {} at ({}, {}) "
                                          "cell {}; expected simulate's maxima on the DEM grid",
                                          p.string(), g.nx, g.ny, g.xmin, g.ymax, g.cell, d.nx, d.ny, d.xmin, d.ymax, d.cell));
-        *map = std::move(h);
+        *maps[k] = std::move(h);
         used.push_back(file);
     }
     a.hazardSource = used.empty()
                          ? fmt::format("maxima over the {} snapshots (simulate wrote no per-step maxima)", a.snapshots)
-                         : fmt::format("{} from simulate (per-step maxima); the rest over the {} snapshots",
-                                       fmt::join(used, ", "), a.snapshots);
+                         : fmt::format("{} from simulate (maxima at every probe row); {}", fmt::join(used, ", "),
+                                       used.size() == names.size() ? "none from the snapshots"
+                                                                   : fmt::format("the rest over the {} snapshots", a.snapshots));
 }
 
 }  // namespace

@@ -176,6 +176,12 @@ struct Fixture {
             writeParticles(sim / "snapshots" / fmt::format("particles_{:06d}.h5", k), b, ids, t, origin);
         }
         writeSummary(sim, origin, {"terrain", "building_1"}, "no_dam");
+        // simulate's own maximum flow depth map (sampled at every probe row): analyse takes it over its own.
+        Heightfield depth = readRaster(out / "terrain" / "dem.tif");
+        for (float& v : depth.values())
+            if (!std::isnan(v)) v = 0;
+        depth.at(10, 20) = 3.25f;
+        writeGeoTiff(depth, sim / "max_flow_depth.tif", {"maximum slurry flow depth", "m", {}});
         std::ofstream p(sim / "probes.csv");
         p << "time_s,building_1_slurry_fx_N,building_1_slurry_fy_N,building_1_slurry_fz_N,building_1_debris_fx_N,"
              "building_1_debris_fy_N,building_1_debris_fz_N\n";
@@ -310,6 +316,9 @@ TEST_CASE("analyse reports the known deposit, mass balance, erosion, front and f
     CHECK(nd["front"]["source"] == "snapshots");
     CHECK(nd["front"]["peak_velocity_m_s"]["value"].get<double>() == Approx(8.0).epsilon(1e-6));
     CHECK(nd["front"]["peak_at_dam"] == false);
+    CHECK(nd["hazard_maps"]["max_flow_depth_m"].get<double>() == 3.25);
+    CHECK_THAT(nd["hazard_maps"]["source"].get<std::string>(), Catch::Contains("max_flow_depth.tif from simulate"));
+    CHECK(nd["hazard_maps"]["max_speed_m_s"].get<double>() == Approx(8.0).epsilon(1e-6));  // from the snapshots
     const auto& slurry = byKey(nd["forces"], "phase", "slurry");
     const auto& debris = byKey(nd["forces"], "phase", "debris");
     CHECK(slurry["peak_N"]["value"].get<double>() == Approx(200.0));
