@@ -85,7 +85,8 @@ json runJson(const RunAnalysis& a, const AnalysisSettings& s, const Observations
         j["zones"].push_back({{"zone", z.zone}, {"deposited_m3", z.deposited}, {"present_m3", z.present},
                               {"field_m3", orNull(obs.depositIn(z.zone))}});
     const MassBalance& m = a.mass;
-    j["mass_balance"] = {{"released_kg", m.released}, {"deposited_kg", m.deposited}, {"moving_kg", m.moving},
+    j["mass_balance"] = {{"released_kg", m.released}, {"deposited_kg", m.deposited},
+                         {"resting_in_source_kg", m.restingInSource}, {"moving_kg", m.moving},
                          {"left_kg", m.left}, {"residual_kg", m.residual()},
                          {"removed_particles", m.removedParticles}, {"removed_grains", m.removedGrains},
                          {"released_slurry_volume_m3", m.releasedSlurryVolume},
@@ -108,6 +109,7 @@ json runJson(const RunAnalysis& a, const AnalysisSettings& s, const Observations
                       {"observed_entrained_m3", orNull(e.observed)},
                       {"grains_left_sediment_solid_m3", orNull(e.grainsLeftSolid)},
                       {"grains_left_sediment", e.grainsLeft},
+                      {"grains_left_sediment_probes", orNull(e.grainsLeftProbe)},
                       {"grains_seeded", e.grainsSeeded},
                       {"zones_without_bed_slope", e.zonesWithoutSlope}};
     if (a.front)

@@ -50,6 +50,8 @@ void massBalance(std::ostream& o, const RunAnalysis& a, const Observations& obs)
     o << "## 2. Mass balance\n\n| | mass t | share |\n|---|---|---|\n"
       << fmt::format("| released (t = 0) | {} | 100 % |\n", f0(m.released / 1000))
       << fmt::format("| deposited (at rest) | {} | {} |\n", f0(m.deposited / 1000), pct(m.deposited))
+      << fmt::format("| of which still in the source zone | {} | {} |\n", f0(m.restingInSource / 1000),
+                     pct(m.restingInSource))
       << fmt::format("| still moving | {} | {} |\n", f0(m.moving / 1000), pct(m.moving))
       << fmt::format("| left the domain ({} particles and {} grains removed, or off the DEM) | {} | {} |\n",
                      m.removedParticles, m.removedGrains, f0(m.left / 1000), pct(m.left))
@@ -105,21 +107,23 @@ void takahashi(std::ostream& o, const RunAnalysis& a, const AnalysisSettings& s)
       << fmt::format("| Takahashi on the field deposits | {} |\n", e.field ? f0(e.field->entrainedSolidVolume) : "–")
       << fmt::format("| field observation | {} |\n", opt0(e.observed))
       << fmt::format("| grains that left the sediment zone in the simulation | {} |\n\n",
-                     e.grainsLeftSolid ? fmt::format("{} ({} of {} grains)", f0(*e.grainsLeftSolid), e.grainsLeft,
-                                                     e.grainsSeeded)
+                     e.grainsLeftSolid ? fmt::format("{} ({} of {} grains{})", f0(*e.grainsLeftSolid), e.grainsLeft,
+                                                     e.grainsSeeded,
+                                                     e.grainsLeftProbe ? fmt::format("; probes.csv: {}", f0(*e.grainsLeftProbe))
+                                                                       : std::string())
                                        : fmt::format("– (the {} grains were not simulated in this run)", e.grainsSeeded));
 }
 
-void front(std::ostream& o, const RunAnalysis& a, const Figures& fig) {
+void front(std::ostream& o, const RunAnalysis& a, const AnalysisSettings& s, const Figures& fig) {
     o << "## 5. Flow head\n\n";
     if (!a.front) {
         o << "No centreline in the zones: no chainage, no front.\n\n";
         return;
     }
     const FrontResult& f = *a.front;
-    o << fmt::format("Front = the chainage along the thalweg (length {} m) that 0.2 % of the particles within {} m of "
+    o << fmt::format("Front = the chainage along the thalweg (length {} m) that {} % of the particles within {} m of "
                      "it exceed (from {}); velocity by central differences.\n\n",
-                     f0(f.thalwegLength), 60, f.source)
+                     f0(f.thalwegLength), 100 * FrontOptions{}.leadFraction, s.frontCorridor, f.source)
       << fmt::format("Peak front velocity **{} m/s** at t = {} s, chainage {} m; ", f2(f.peakVelocity.value),
                      f2(f.peakVelocity.time), f0(f.peakChainage))
       << (std::isfinite(f.damChainage)
@@ -233,7 +237,7 @@ void writeReport(const std::filesystem::path& file, const TerrainInputs&, const 
     massBalance(o, a, obs);
     monitors(o, a, obs, fig);
     takahashi(o, a, s);
-    front(o, a, fig);
+    front(o, a, s, fig);
     forces(o, a, fig);
     hazards(o, a, s, fig);
     scenarios(o, runs, fig);

@@ -49,8 +49,8 @@ bool insideAny(const std::vector<const Zone*>& zones, Vec2 p) {
     return false;
 }
 
-MassBalance massBalance(const Heightfield& dem, const Frame& s0, const Frame& s1, const Frame& g0, const Frame& g1,
-                        double restSpeed, MassBalance m = {}) {
+MassBalance massBalance(const Heightfield& dem, const std::vector<const Zone*>& source, const Frame& s0, const Frame& s1,
+                        const Frame& g0, const Frame& g1, double restSpeed, MassBalance m = {}) {
     auto account = [&](const Frame& first, const Frame& last, std::size_t& removed) {
         std::map<std::int64_t, double> initial;
         for (std::size_t k = 0; k < first.size(); ++k) initial[first.id[k]] = first.mass[k];
@@ -58,8 +58,12 @@ MassBalance massBalance(const Heightfield& dem, const Frame& s0, const Frame& s1
         for (std::size_t k = 0; k < last.size(); ++k) {
             initial.erase(last.id[k]);
             if (cellShares(dem, last.plan[k]).count == 0) m.left += last.mass[k];
-            else if (last.speed[k] < restSpeed) m.deposited += last.mass[k];
-            else m.moving += last.mass[k];
+            else if (last.speed[k] < restSpeed) {
+                m.deposited += last.mass[k];
+                if (insideAny(source, last.plan[k])) m.restingInSource += last.mass[k];
+            } else {
+                m.moving += last.mass[k];
+            }
         }
         for (const auto& [id, mass] : initial) m.left += mass;
         removed = initial.size();
@@ -143,7 +147,8 @@ RunAnalysis analyseRun(const TerrainData& terrain, const SimulateRun& run, const
     a.deposit = depositFromParticles(dem, atRest);
     a.material = depositFromParticles(dem, all);
     for (const Zone* z : zones) a.zones.push_back({z->name, volumeInZone(a.deposit, *z), volumeInZone(a.material, *z)});
-    a.mass = massBalance(dem, slurry0, slurryEnd, grains0, grainsEnd, s.restSpeed);
+    a.mass = massBalance(dem, terrain.zones.withRole(ZoneRole::Source), slurry0, slurryEnd, grains0, grainsEnd,
+                         s.restSpeed);
 
     // Takahashi inversion and the entrained volume three ways.
     auto slope = [&](const std::string& name) {
@@ -180,6 +185,8 @@ RunAnalysis analyseRun(const TerrainData& terrain, const SimulateRun& run, const
         a.entrainment.grainsLeftSolid = solid;
     }
 
+    if (run.probes.has("grains_left_sediment") && run.probes.rows() > 0)
+        a.entrainment.grainsLeftProbe = run.probes.column("grains_left_sediment").back();
     a.monitors = histories.monitors(run.probes);
     a.front = histories.front(run.probes);
     a.forces = forceHistories(run);

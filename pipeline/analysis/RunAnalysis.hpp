@@ -44,6 +44,7 @@ struct ZoneVolume {
 struct MassBalance {
     double released = 0;      // everything at t = 0 (slurry + grains)
     double deposited = 0;     // at rest on the terrain
+    double restingInSource = 0;  // of which still in the source zone (never released, or not yet)
     double moving = 0;        // on the terrain, faster than restSpeed
     double left = 0;          // removed from the run (ids gone) or off the DEM
     double residual() const { return released - deposited - moving - left; }
@@ -83,6 +84,7 @@ struct EntrainmentComparison {
     std::optional<double> observed;            // m3, field entrained solid volume
     std::optional<double> grainsLeftSolid;     // m3, solid volume of grains that left the sediment zones
     std::size_t grainsLeft = 0, grainsSeeded = 0;
+    std::optional<double> grainsLeftProbe;     // last value of probes.csv's grains_left_sediment, when present
     std::vector<std::string> zonesWithoutSlope;
 };
 

@@ -120,7 +120,8 @@ struct Fixture {
 
     // Final state: intercept box 20 x 20 m x 1 m at rest (400 m3), deposition box 30 x 20 m
     // x 0.5 m at rest (300 m3), a moving 20 x 20 m x 0.5 m block at 5 m/s in the deposition
-    // zone (200 m3), one particle off the DEM; one more (the last id) removed.
+    // zone (200 m3), one particle off the DEM, one left in the source zone; one more (the
+// last id) removed.
     void writeBaseRun() {
         const fs::path sim = out / "simulate";
         fs::create_directories(sim / "snapshots");
@@ -130,6 +131,8 @@ struct Fixture {
         slab(end, kC - 50, kC - 30, kY0 + 70, kY0 + 90, 0.5, 5.0);
         end.x.push_back({kX0 - 100, kY0 + 100, 50});
         end.volume.push_back(0.25), end.speed.push_back(0);
+        end.x.push_back({kC, kY0 + 270, valley(kC, kY0 + 270)});  // left behind in the source zone
+        end.volume.push_back(0.125), end.speed.push_back(0);
         std::vector<std::int64_t> ids(end.x.size());
         for (std::size_t k = 0; k < ids.size(); ++k) ids[k] = static_cast<std::int64_t>(k);
         // At t = 0 everything (and the particle removed later) sits in the source zone at rest.
@@ -236,7 +239,7 @@ TEST_CASE("analyse reports the known deposit, mass balance, erosion, front and f
     CHECK(zd["present_m3"].get<double>() == Approx(500 + grainsBulk).epsilon(1e-6));
     // The net deposit: slurry at rest only (the grains moved within the raster), plus nothing
     // for the particle off the DEM.
-    CHECK(s["deposit"]["volume_m3"].get<double>() == Approx(700).epsilon(1e-9));
+    CHECK(s["deposit"]["volume_m3"].get<double>() == Approx(700.125).epsilon(1e-9));
     CHECK(s["deposit"]["off_terrain_m3"].get<double>() == Approx(0.25));
     // Deepest: the two laid grain layers, 32 grains per 2 m cell.
     CHECK(s["deposit"]["max_depth_m"].get<double>() == Approx(32 * kGrainVolume / (1 - kPorosity) / 4).epsilon(1e-6));
@@ -256,10 +259,11 @@ TEST_CASE("analyse reports the known deposit, mass balance, erosion, front and f
     CHECK(dep.at(i, je) == Approx(-2 * 16 * kGrainVolume / (1 - kPorosity) / 4).epsilon(1e-5));  // eroded bed
 
     // Mass balance.
-    const double slurryMass = kRho * (400 + 300 + 200 + 0.25 + 0.25), grainMass = 1600 * 2650 * kGrainVolume;
+    const double slurryMass = kRho * (400 + 300 + 200 + 0.25 + 0.25 + 0.125), grainMass = 1600 * 2650 * kGrainVolume;
     const auto& m = s["mass_balance"];
     CHECK(m["released_kg"].get<double>() == Approx(slurryMass + grainMass).epsilon(1e-9));
-    CHECK(m["deposited_kg"].get<double>() == Approx(kRho * 700 + grainMass).epsilon(1e-9));
+    CHECK(m["deposited_kg"].get<double>() == Approx(kRho * 700.125 + grainMass).epsilon(1e-9));
+    CHECK(m["resting_in_source_kg"].get<double>() == Approx(kRho * 0.125).epsilon(1e-9));
     CHECK(m["moving_kg"].get<double>() == Approx(kRho * 200).epsilon(1e-9));
     CHECK(m["left_kg"].get<double>() == Approx(kRho * 0.5).epsilon(1e-9));
     CHECK(std::abs(m["residual_kg"].get<double>()) < 1e-6 * slurryMass);
