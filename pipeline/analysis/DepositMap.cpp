@@ -32,15 +32,17 @@ Rgb depositColour(double t) {
 }
 constexpr Rgb kErosion{0.13, 0.40, 0.67};
 
-PreviewLayout layout(const DepositMapInput& in) {
+}  // namespace
+
+PreviewLayout depositMapLayout(const DepositMapInput& in) {
     PreviewLayout l;
     const GridSpec& g = in.depth->grid();
     for (const Zone& z : in.zones->zones)
         if (z.role != ZoneRole::Monitor)
             for (Vec2 p : z.vertices()) l.world.add(p);
-    for (int j = 0; j < g.ny; ++j)  // and wherever there is a deposit
+    for (int j = 0; j < g.ny; ++j)  // and wherever there is a deposit (NaN compares false)
         for (int i = 0; i < g.nx; ++i)
-            if (std::abs(in.depth->at(i, j)) >= kShown)  // NaN compares false l.world.add({g.centreX(i), g.centreY(j)});
+            if (std::abs(in.depth->at(i, j)) >= kShown) l.world.add({g.centreX(i), g.centreY(j)});
     l.world.add({l.world.xmin - kMargin, l.world.ymin - kMargin});
     l.world.add({l.world.xmax + kMargin, l.world.ymax + kMargin});
     l.scale = std::min(kMapWidth / l.world.width(), kMaxMapHeight / l.world.height());
@@ -53,6 +55,8 @@ PreviewLayout layout(const DepositMapInput& in) {
     l.height = static_cast<int>(std::max(l.mapTop + l.mapHeight + 60, 520.0));
     return l;
 }
+
+namespace {
 
 void drawDeposit(cairo_t* cr, const Heightfield& d, double top, const MapView& view) {
     Surface img(cairo_image_surface_create(CAIRO_FORMAT_ARGB32, d.nx(), d.ny()));
@@ -107,7 +111,7 @@ void drawColourBar(cairo_t* cr, const PreviewLayout& l, double top, const Deposi
 
 void renderDepositMap(const DepositMapInput& in, const std::filesystem::path& pngPath) {
     if (!in.hillshade || !in.depth || !in.zones) throw std::invalid_argument("renderDepositMap: missing input");
-    const PreviewLayout l = layout(in);
+    const PreviewLayout l = depositMapLayout(in);
     const Canvas canvas = whiteCanvas(l);
     cairo_t* cr = canvas.cr();
     noDataBackground(cr, l);

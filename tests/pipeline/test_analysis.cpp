@@ -2,6 +2,7 @@
 // (issue: a cone of particles, a box of deposit straddling two zones, a monitor with
 // grains removed by a known depth, Takahashi against hand values, a front at a known
 // speed).
+#include "pipeline/analysis/DepositMap.hpp"
 #include "pipeline/analysis/Deposition.hpp"
 #include "pipeline/analysis/Erosion.hpp"
 #include "pipeline/analysis/FrontTracker.hpp"
@@ -186,4 +187,26 @@ TEST_CASE("a front moving at a known speed is tracked along a bent thalweg", "[a
     }());
     CHECK(peak.time == Approx(12.0));
     CHECK_THROWS_AS(frontHistory({0, 1, 1}, {0, 1, 2}), std::invalid_argument);
+}
+
+TEST_CASE("the deposit map frames the zones and the deposit with a 40 m margin", "[analysis][deposit]") {
+    const Heightfield dem = flatDem(400);
+    Heightfield depth = dem;
+    for (float& v : depth.values()) v = 0;
+    for (int i = 300; i < 310; ++i) depth.at(i, 50) = 0.5f;  // x 300..310, y 349..350
+    ZoneSet zones;
+    zones.zones.push_back(polygonZone("a", {{100, 100}, {200, 100}, {200, 200}, {100, 200}}));
+    Zone mp;
+    mp.name = "mp";
+    mp.role = ZoneRole::Monitor;
+    mp.kind = GeometryKind::Point;
+    mp.point = {390, 10};  // monitors do not widen the frame
+    zones.zones.push_back(mp);
+    DepositMapInput in{&dem, &depth, &zones, "t", "s"};
+    const PreviewLayout l = depositMapLayout(in);
+    CHECK(l.world.xmin == Approx(60));
+    CHECK(l.world.ymin == Approx(60));
+    CHECK(l.world.xmax == Approx(309.5 + 40));
+    CHECK(l.world.ymax == Approx(349.5 + 40));
+    CHECK(std::max(l.mapWidth / 1100, l.mapHeight / 1200) == Approx(1));  // fills the width or the height
 }
