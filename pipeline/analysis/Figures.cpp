@@ -162,14 +162,14 @@ Figures drawFigures(const fs::path& dir, const TerrainInputs& terrain, const Obs
     Figures out;
     fs::create_directories(dir / "figures");
     DepositMapInput map{&terrain.hillshade, &a.deposit.depth, &terrain.data.zones,
-                        fmt::format("{}: deposit depth at t = {:.1f} s{}", title, a.endTime,
+                        fmt::format("{}: deposit depth at t = {:.2f} s{}", title, a.endTime,
                                     a.scenario.empty() ? "" : " (" + a.scenario + ")"),
                         fmt::format("material at rest minus the pre-event bed; {:.0f} m3 deposited, max {:.2f} m",
                                     a.deposit.volume, a.deposit.maxDepth)};
     renderDepositMap(map, dir / "figures" / "deposit_map.png");
     out.depositMap = "figures/deposit_map.png";
     map.depth = &a.hazards.maxDepth;
-    map.title = fmt::format("{}: maximum flow depth to t = {:.1f} s{}", title, a.endTime,
+    map.title = fmt::format("{}: maximum flow depth to t = {:.2f} s{}", title, a.endTime,
                             a.scenario.empty() ? "" : " (" + a.scenario + ")");
     map.subtitle = "above the pre-event bed, " + a.hazardSource;
     map.legend = "max flow depth (m)";

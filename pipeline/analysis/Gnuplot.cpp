@@ -41,7 +41,7 @@ std::string runGnuplot(const fs::path& dir, const std::string& name, const std::
                                         log.filename().string());
     if (std::system(cmd.c_str()) == 0 && fs::is_regular_file(dir / (name + ".png"))) {
         std::error_code ec;
-        if (fs::file_size(log, ec) == 0) fs::remove(log, ec);
+        fs::remove(log, ec);  // warnings of a figure that was drawn (e.g. an all-zero curve's empty range)
         return "";
     }
     std::ifstream in(log);

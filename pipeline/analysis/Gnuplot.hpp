@@ -11,7 +11,7 @@ std::string gnuplotProblem();
 
 // Writes dir/<name>.gp (the script body after a common preamble setting the pngcairo
 // terminal, size and output dir/<name>.png) and runs it from `dir`. Returns "" on
-// success, else gnuplot's complaint (its log is kept in dir/<name>.log).
+// success, else gnuplot's complaint (its log is then kept in dir/<name>.log).
 std::string runGnuplot(const std::filesystem::path& dir, const std::string& name, const std::string& body,
                        int width = 1200, int height = 700);
 
