@@ -67,8 +67,8 @@ std::string zoneVolumes(FigureSet& fig, const RunAnalysis& a, const Observations
           << (obs.depositIn(z.zone) ? num(*obs.depositIn(z.zone)) : "?") << '\n';
     f.close();
     return fig.draw("zone_volumes",
-                    "set title 'Volume per analysis zone at t = " + num(a.endTime) +
-                        " s'\nset ylabel 'volume (m3)'\nset style data histograms\n"
+                    fmt::format("set title 'Volume per analysis zone at t = {:.2f} s'\n", a.endTime) +
+                        "set ylabel 'volume (m3)'\nset style data histograms\n"
                         "set style histogram cluster gap 1\nset style fill solid 0.8 border -1\nset boxwidth 0.9\n"
                         "set yrange [0:*]\n"
                         "plot 'zone_volumes.dat' using 2:xtic(1) title 'deposited (at rest)', '' using 3 title "

@@ -124,8 +124,12 @@ void front(std::ostream& o, const RunAnalysis& a, const AnalysisSettings& s, con
     o << fmt::format("Front = the chainage along the thalweg (length {} m) that {} % of the particles within {} m of "
                      "it exceed (from {}); velocity by central differences.\n\n",
                      f0(f.thalwegLength), 100 * FrontOptions{}.leadFraction, s.frontCorridor, f.source)
-      << fmt::format("Peak front velocity **{} m/s** at t = {} s, chainage {} m; ", f2(f.peakVelocity.value),
-                     f2(f.peakVelocity.time), f0(f.peakChainage))
+      << fmt::format("Peak front velocity **{} m/s** at t = {} s{}, chainage {} m; ", f2(f.peakVelocity.value),
+                     f2(f.peakVelocity.time),
+                     !f.samples.empty() && f.peakVelocity.index + 1 == f.samples.size()
+                         ? " (the last sample: the front is still accelerating when the run ends)"
+                         : "",
+                     f0(f.peakChainage))
       << (std::isfinite(f.damChainage)
               ? fmt::format("the check dam is at chainage {} m: the peak is {}.\n\n", f0(f.damChainage),
                             f.peakAtDam ? "**at the dam**" : "not at the dam")
@@ -145,12 +149,12 @@ void forces(std::ostream& o, const RunAnalysis& a, const Figures& fig) {
     o << '\n' << figure(fig.forces, "impact forces");
 }
 
-void hazards(std::ostream& o, const RunAnalysis& a, const AnalysisSettings& s, const Figures& fig) {
+void hazards(std::ostream& o, const RunAnalysis& a, const Figures& fig) {
     auto top = [](const Heightfield& h) { return h.range() ? f2(h.range()->second) : "–"; };
     o << "## 7. Hazard maps\n\n"
-      << fmt::format("GeoTIFFs on the DEM grid and CRS ({}; speed and pressure where the depth reaches {} m; the "
-                     "maxima include the release in the source zone at t = 0):\n\n",
-                     a.hazardSource, s.hazardMinDepth)
+      << fmt::format("GeoTIFFs on the DEM grid and CRS ({}; the maxima include the release in the source zone at "
+                     "t = 0):\n\n",
+                     a.hazardSource)
       << "| map | file | maximum |\n|---|---|---|\n"
       << fmt::format("| maximum flow depth | `max_flow_depth.tif` | {} m |\n", top(a.hazards.maxDepth))
       << fmt::format("| maximum speed | `max_speed.tif` | {} m/s |\n", top(a.hazards.maxSpeed))
@@ -239,7 +243,7 @@ void writeReport(const std::filesystem::path& file, const TerrainInputs&, const 
     takahashi(o, a, s);
     front(o, a, s, fig);
     forces(o, a, fig);
-    hazards(o, a, s, fig);
+    hazards(o, a, fig);
     scenarios(o, runs, fig);
     o << "## Files\n\n`summary.json` (every number above), `deposit_depth.tif`, `max_flow_depth.tif`, `max_speed.tif`, "
          "`max_pressure.tif`, `front.csv`, `forces.csv`, `monitors.csv`, `scenarios.csv`, `figures/` (PNG with the "

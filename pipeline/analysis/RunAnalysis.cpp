@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <map>
 
 namespace sabo::analysis {
@@ -74,7 +75,7 @@ MassBalance massBalance(const Heightfield& dem, const std::vector<const Zone*>& 
     return m;
 }
 
-void readSimulateMaxima(const SimulateRun& run, const Heightfield& dem, RunAnalysis& a) {
+void readSimulateMaxima(const SimulateRun& run, const Heightfield& dem, double minDepth, RunAnalysis& a) {
     std::vector<std::string> used;
     const auto& names = HazardMaxima::fileNames();  // depth, speed, pressure
     Heightfield* maps[] = {&a.hazards.maxDepth, &a.hazards.maxSpeed, &a.hazards.maxPressure};
@@ -93,10 +94,12 @@ void readSimulateMaxima(const SimulateRun& run, const Heightfield& dem, RunAnaly
         used.push_back(file);
     }
     a.hazardSource = used.empty()
-                         ? fmt::format("maxima over the {} snapshots (simulate wrote no per-step maxima)", a.snapshots)
+                         ? fmt::format("maxima over the {} snapshots (the run has no maps of its own), speed and "
+                                       "pressure where the depth reaches {} m", a.snapshots, minDepth)
                          : fmt::format("{} from simulate (maxima at every probe row); {}", fmt::join(used, ", "),
                                        used.size() == names.size() ? "none from the snapshots"
                                                                    : fmt::format("the rest over the {} snapshots", a.snapshots));
+    // simulate's speed and pressure are those of the fastest particle in a cell (HazardMaxima.hpp).
 }
 
 }  // namespace
@@ -134,7 +137,7 @@ RunAnalysis analyseRun(const TerrainData& terrain, const SimulateRun& run, const
         }
     }
     a.hazards = hazards.maps();
-    readSimulateMaxima(run, dem, a);
+    readSimulateMaxima(run, dem, s.hazardMinDepth, a);
 
     // Deposit: material at rest at the end minus the pre-event bed; and all material.
     DepositParticles atRest, all;
