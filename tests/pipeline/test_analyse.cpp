@@ -63,13 +63,20 @@ void writeGrains(const fs::path& file, const std::vector<std::array<double, 3>>&
         pos.insert(pos.end(), {x[k][0] - origin.x, x[k][1] - origin.y, x[k][2]});
         id.push_back(static_cast<std::int64_t>(k));
     }
+    const std::vector<std::int32_t> zeros(n, 0);
     const h5::File f = h5::File::create(file);
     f.root().write("position", pos.data(), {n, 3});
     f.root().write("velocity", vel.data(), {n, 3});
+    f.root().write("angular_velocity", vel.data(), {n, 3});
     f.root().write("radius", radius);
     f.root().write("mass", mass);
+    f.root().write("contact_count", zeros);
+    f.root().write("material", zeros);
     f.root().write("id", id);
     f.root().setAttribute("time", t);
+    f.root().setAttribute("step", static_cast<std::int64_t>(t * 100));
+    f.root().setAttribute("dimension", std::int64_t{3});
+    f.root().setAttribute("materials", std::string("andesite"));
 }
 
 void writeSummary(const fs::path& dir, Vec2 origin, const std::vector<std::string>& parts, const std::string& scenario) {
