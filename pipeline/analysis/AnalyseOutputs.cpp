@@ -126,6 +126,8 @@ json runJson(const RunAnalysis& a, const AnalysisSettings& s, const Observations
     for (const auto& h : a.forces)
         j["forces"].push_back({{"part", h.part}, {"phase", h.phase}, {"peak_N", peakJson(h.peak)},
                                {"peak_horizontal_N", peakJson(h.peakHorizontal)}});
+    j["kinetic_energy"] = {{"peak_slurry_J", peakJson(a.energy.peakSlurry)},
+                           {"peak_debris_J", peakJson(a.energy.peakDebris)}};
     auto maxOf = [](const Heightfield& h) {
         const auto r = h.range();
         return r ? json(r->second) : json(nullptr);
@@ -168,7 +170,8 @@ void writeAnalysis(const fs::path& dir, const TerrainInputs& terrain, const Anal
                           {"max_pressure", "max_pressure.tif"},
                           {"figures", {{"deposit_map", figures.depositMap}, {"max_flow_depth_map", figures.flowDepthMap}, {"zone_volumes", figures.zoneVolumes},
                                        {"erosion", figures.erosion}, {"front", figures.front},
-                                       {"forces", figures.forces}, {"scenarios", figures.scenarios}}},
+                                       {"forces", figures.forces}, {"energy", figures.energy},
+                                       {"scenarios", figures.scenarios}}},
                           {"figures_problem", figures.gnuplotProblem}};
     summary["field"] = {{"released_m3", orNull(obs.released)}, {"entrained_solid_m3", orNull(obs.entrained)}};
     if (obs.maxErosion) summary["field"]["max_erosion_depth_m"] = {obs.maxErosion->first, obs.maxErosion->second};

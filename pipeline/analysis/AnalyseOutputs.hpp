@@ -44,7 +44,7 @@ nlohmann::json runJson(const RunAnalysis& a, const AnalysisSettings& s, const Ob
 // Figures; each returns the PNG's file name relative to `dir`, or "" when it was not
 // drawn (gnuplot missing or failing: logged, and said in the report).
 struct Figures {
-    std::string depositMap, flowDepthMap, zoneVolumes, erosion, front, forces, scenarios;
+    std::string depositMap, flowDepthMap, zoneVolumes, erosion, front, forces, energy, scenarios;
     std::string gnuplotProblem;  // why gnuplot figures are missing ("" when all went well)
 };
 Figures drawFigures(const std::filesystem::path& dir, const TerrainInputs& terrain, const Observations& obs,

@@ -131,6 +131,22 @@ std::string forces(FigureSet& fig, const RunAnalysis& a) {
                                   plotBlocks("forces.dat", s));
 }
 
+std::string energy(FigureSet& fig, const RunAnalysis& a) {
+    std::vector<Series> s;
+    auto add = [&](const char* title, const std::vector<double>& joules) {
+        if (joules.empty()) return;
+        Series x{title, a.energy.time, {}};
+        for (double j : joules) x.y.push_back(j / 1e6);
+        s.push_back(std::move(x));
+    };
+    add("slurry", a.energy.slurry);
+    add("debris", a.energy.debris);
+    if (s.empty()) return "";
+    writeBlocks(fig.dir() / "energy.dat", s);
+    return fig.draw("energy", "set title 'Kinetic energy'\nset xlabel 'time (s)'\nset ylabel 'kinetic energy (MJ)'\n" +
+                                  plotBlocks("energy.dat", s), 1200, 600);
+}
+
 std::string scenarios(FigureSet& fig, const std::vector<RunAnalysis>& runs) {
     if (runs.size() < 2) return "";
     std::vector<Series> v, f;
@@ -182,6 +198,7 @@ Figures drawFigures(const fs::path& dir, const TerrainInputs& terrain, const Obs
     out.erosion = erosion(fig, a, obs);
     out.front = front(fig, a);
     out.forces = forces(fig, a);
+    out.energy = energy(fig, a);
     out.scenarios = scenarios(fig, runs);
     out.gnuplotProblem = fig.problem();
     if (!out.gnuplotProblem.empty()) spdlog::warn("analyse: curves not drawn: {}", out.gnuplotProblem);

@@ -64,6 +64,13 @@ void massBalance(std::ostream& o, const RunAnalysis& a, const Observations& obs)
                          pct(m.moving));
 }
 
+void energy(std::ostream& o, const RunAnalysis& a, const Figures& fig) {
+    auto mj = [](const Peak& p) { return std::isfinite(p.value) ? fmt::format("{:.1f} MJ at {:.2f} s", p.value / 1e6, p.time) : "–"; };
+    o << fmt::format("Kinetic energy (probes.csv): peak slurry {}, debris {}.\n\n", mj(a.energy.peakSlurry),
+                     mj(a.energy.peakDebris))
+      << figure(fig.energy, "kinetic energy");
+}
+
 void monitors(std::ostream& o, const RunAnalysis& a, const Observations& obs, const Figures& fig) {
     o << "## 3. Erosion and flow depth at the monitors\n\n"
       << "| monitor | max flow depth m (at s) | max erosion depth m (at s) | erosion stable from s | sources |\n"
@@ -239,6 +246,7 @@ void writeReport(const std::filesystem::path& file, const TerrainInputs&, const 
     againstField(o, a, obs, fig);
     deposit(o, a, obs, s, fig);
     massBalance(o, a, obs);
+    energy(o, a, fig);
     monitors(o, a, obs, fig);
     takahashi(o, a, s);
     front(o, a, s, fig);

@@ -193,6 +193,7 @@ RunAnalysis analyseRun(const TerrainData& terrain, const SimulateRun& run, const
     a.monitors = histories.monitors(run.probes);
     a.front = histories.front(run.probes);
     a.forces = forceHistories(run);
+    a.energy = energyHistory(run.probes);
     return a;
 }
 

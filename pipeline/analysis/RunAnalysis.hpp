@@ -78,6 +78,13 @@ struct ForceHistory {
     Peak peak, peakHorizontal;
 };
 
+// Kinetic energy per phase from probes.csv (kinetic_energy_slurry_J / _debris_J, or the
+// SPH-only kinetic_energy_J as the slurry's); empty vectors when absent.
+struct EnergyHistory {
+    std::vector<double> time, slurry, debris;  // s, J
+    Peak peakSlurry, peakDebris;
+};
+
 struct EntrainmentComparison {
     Inversion simulated;                       // Takahashi on the simulated zone deposits
     std::optional<Inversion> field;            // on the field's deposited volumes
@@ -100,6 +107,7 @@ struct RunAnalysis {
     std::vector<MonitorHistory> monitors;
     std::optional<FrontResult> front;  // nullopt without a centreline
     std::vector<ForceHistory> forces;
+    EnergyHistory energy;
     HazardMaps hazards;
     std::string hazardSource;  // how depth and speed maxima were obtained
     EntrainmentComparison entrainment;

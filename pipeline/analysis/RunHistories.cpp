@@ -148,4 +148,18 @@ std::vector<ForceHistory> forceHistories(const SimulateRun& run) {
     return out;
 }
 
+EnergyHistory energyHistory(const ProbeTable& probes) {
+    EnergyHistory e;
+    e.time = probes.time();
+    for (const char* c : {"kinetic_energy_slurry_J", "kinetic_energy_J"})
+        if (probes.has(c)) {
+            e.slurry = probes.column(c);
+            break;
+        }
+    if (probes.has("kinetic_energy_debris_J")) e.debris = probes.column("kinetic_energy_debris_J");
+    e.peakSlurry = peakOf(e.slurry.empty() ? std::vector<double>{} : e.time, e.slurry);
+    e.peakDebris = peakOf(e.debris.empty() ? std::vector<double>{} : e.time, e.debris);
+    return e;
+}
+
 }  // namespace sabo::analysis

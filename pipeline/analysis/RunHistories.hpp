@@ -37,5 +37,6 @@ private:
 
 // Slurry and debris force histories on every structure part of the run (not the terrain).
 std::vector<ForceHistory> forceHistories(const SimulateRun& run);
+EnergyHistory energyHistory(const ProbeTable& probes);
 
 }  // namespace sabo::analysis

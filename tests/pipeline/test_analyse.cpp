@@ -159,7 +159,8 @@ struct Fixture {
         writeGrains(sim / "snapshots" / "grains_000001.h5", bed(true), 1.0, origin);
         writeGrains(sim / "snapshots" / "grains_000002.h5", bed(true), 2.0, origin);
         writeSummary(sim, origin, {"terrain", "check_dam", "building_1"}, "");
-        // Probes: front s = 150 + 10 t + 5 t^2, dam force 4000 t (2 - t) N along x with 300 N up.
+        // Probes: front s = 150 + 10 t + 5 t^2, dam force 4000 t (2 - t) N along x with 300 N up,
+        // kinetic energy 1e6 t (2 - t) J (SPH-only naming: the slurry's).
         std::ofstream p(sim / "probes.csv");
         p << "time_s,step,dt_s,dt_criterion,kinetic_energy_J,terrain_fx_N,terrain_fy_N,terrain_fz_N,check_dam_fx_N,"
              "check_dam_fy_N,check_dam_fz_N,building_1_fx_N,building_1_fy_N,building_1_fz_N,max_speed_m_s,"
@@ -167,7 +168,7 @@ struct Fixture {
         const double depth[] = {0, 0.2, 0.8, 0.5, 0.1};
         for (int k = 0; k <= 4; ++k) {
             const double t = 0.5 * k;
-            p << t << ',' << k << ",0.001,cfl,0,0,0,0," << 4000 * t * (2 - t) << ",0,300,0,0,0,5,"
+            p << t << ',' << k << ",0.001,cfl," << 1e6 * t * (2 - t) << ",0,0,0," << 4000 * t * (2 - t) << ",0,300,0,0,0,5,"
               << 150 + 10 * t + 5 * t * t << ',' << depth[k] << '\n';
         }
     }
@@ -316,6 +317,10 @@ TEST_CASE("analyse reports the known deposit, mass balance, erosion, front and f
     CHECK(dam["peak_N"]["time_s"].get<double>() == 1.0);
     CHECK(dam["peak_horizontal_N"]["value"].get<double>() == Approx(4000.0));
 
+    CHECK(s["kinetic_energy"]["peak_slurry_J"]["value"].get<double>() == Approx(1e6));
+    CHECK(s["kinetic_energy"]["peak_slurry_J"]["time_s"].get<double>() == 1.0);
+    CHECK(s["kinetic_energy"]["peak_debris_J"]["value"].is_null());
+
     // Hazard maps: the moving block (5 m/s, 1650 kg/m3) sets speed and pressure.
     CHECK(s["hazard_maps"]["max_speed_m_s"].get<double>() == Approx(5.0).epsilon(1e-5));
     CHECK(s["hazard_maps"]["max_pressure_Pa"].get<double>() == Approx(kRho * 25).epsilon(1e-5));
@@ -344,7 +349,7 @@ TEST_CASE("analyse reports the known deposit, mass balance, erosion, front and f
                                Catch::Contains("Figures against the field observations"));
     CHECK(fs::is_regular_file(a / "figures" / "deposit_map.png"));
     if (s["outputs"]["figures_problem"] == "")
-        for (const char* png : {"zone_volumes", "erosion", "front", "forces", "scenarios"})
+        for (const char* png : {"zone_volumes", "erosion", "front", "forces", "energy", "scenarios"})
             CHECK(fs::is_regular_file(a / "figures" / (std::string(png) + ".png")));
     else
         WARN("gnuplot figures not drawn: " << s["outputs"]["figures_problem"]);
