@@ -74,6 +74,8 @@ Observations readObservations(const CaseFile& cf) {
                                      "values; expected one volume per zone",
                                      cf.file().string(), names.size(), volumes.size()));
     for (std::size_t k = 0; k < names.size(); ++k) o.deposits.push_back({names[k], volumes[k]});
+    o.reached = cf.strings("analyse.field.structures_reached");
+    o.notReached = cf.strings("analyse.field.structures_not_reached");
     if (cf.has("analyse.field.max_erosion_depth_m")) {
         const auto r = cf.numbers("analyse.field.max_erosion_depth_m");
         o.maxErosion = std::pair{r[0], r[1]};
@@ -95,6 +97,12 @@ void analyse(const CaseFile& cf, const AnalyseOptions& o) {
     // 1. Settings.
     const AnalysisSettings settings = readSettings(cf, t.data.zones);
     const Observations obs = readObservations(cf);
+    for (const auto& [key, names] : {std::pair{"analyse.field.structures_reached", &obs.reached},
+                                     {"analyse.field.structures_not_reached", &obs.notReached}})
+        for (const auto& n : *names)
+            if (const Zone* z = t.data.zones.find(n); !z || z->role != ZoneRole::Structure)
+                throw InputError(fmt::format("{} = '{}': no structure of that name in {}", cf.where(key), n,
+                                             t.data.zones.source));
     spdlog::info("analyse: {} over {} ({} zones: {})", o.scenario.empty() ? "base run" : "scenario " + o.scenario,
                  o.outDir.string(), settings.zones.size(), fmt::join(settings.zones, ", "));
 

@@ -45,6 +45,11 @@ std::vector<ParamSpec> analyseParameters() {
          .doc = "Zones with an observed deposit volume, matched one to one with deposit_volumes_m3."},
         {.key = "analyse.field.deposit_volumes_m3", .type = T::NumberList, .unit = "m3", .defaultText = "[]", .min = 0,
          .doc = "Observed deposit volume in each of deposit_zones."},
+        {.key = "analyse.field.structures_reached", .type = T::StringList, .defaultText = "[]",
+         .doc = "Structures the observed flow reached (e.g. damaged buildings): the report checks that the "
+                "simulated flow loaded them."},
+        {.key = "analyse.field.structures_not_reached", .type = T::StringList, .defaultText = "[]",
+         .doc = "Structures the observed flow did not reach: the report checks that no force acted on them."},
         {.key = "analyse.field.max_erosion_depth_m", .type = T::NumberList, .unit = "m", .defaultText = "none", .min = 0,
          .listSize = 2, .doc = "Observed range [low, high] of the maximum erosion depth around the monitors."},
     };

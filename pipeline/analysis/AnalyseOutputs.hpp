@@ -21,6 +21,7 @@ struct Observations {
     std::optional<double> released, entrained;            // m3
     std::vector<FieldDeposit> deposits;                   // m3 per zone
     std::optional<std::pair<double, double>> maxErosion;  // m, range
+    std::vector<std::string> reached, notReached;         // structures the observed flow did / did not reach
     std::optional<double> depositIn(const std::string& zone) const;
 };
 

@@ -224,9 +224,18 @@ void againstField(std::ostream& o, const RunAnalysis& a, const Observations& obs
                          obs.maxErosion ? fmt::format("{}–{}", f2(obs.maxErosion->first), f2(obs.maxErosion->second)) : "–");
     if (a.front)
         o << fmt::format("| front | peak front velocity (m/s) | {} | not observed | – |\n", f2(a.front->peakVelocity.value));
-    for (const auto& h : a.forces)
-        o << fmt::format("| forces | peak {} force on {} (kN) | {} | not measured (structures slightly damaged) | – |\n",
-                         h.phase, h.part, kN(h.peak.value));
+    auto observed = [&](const std::string& part) -> std::string {
+        if (std::find(obs.reached.begin(), obs.reached.end(), part) != obs.reached.end()) return "reached";
+        if (std::find(obs.notReached.begin(), obs.notReached.end(), part) != obs.notReached.end()) return "not reached";
+        return "not observed";
+    };
+    for (const auto& h : a.forces) {
+        const bool loaded = h.peak.value > 0;
+        const std::string field = observed(h.part);
+        o << fmt::format("| forces | peak {} force on {} (kN): {} | {} | {} | {} |\n", h.phase, h.part,
+                         loaded ? "reached" : "not reached", kN(h.peak.value), field,
+                         field == "not observed" ? "–" : (loaded == (field == "reached") ? "agrees" : "**differs**"));
+    }
     o << '\n';
 }
 

@@ -113,7 +113,7 @@ struct Fixture {
         SyntheticCase sc(dir);
         sc.caseExtra = "[analyse.field]\nreleased_volume_m3 = 1500.0\nentrained_solid_volume_m3 = 100.0\n"
                        "deposit_zones = [\"intercept\", \"deposition\"]\ndeposit_volumes_m3 = [400.0, 500.0]\n"
-                       "max_erosion_depth_m = [1.0, 1.5]\n"
+                       "max_erosion_depth_m = [1.0, 1.5]\nstructures_reached = [\"building_1\"]\n"
                        "[[scenario]]\nname = \"no_dam\"\nremove_structures = [\"check_dam\"]\n";
         caseFile = sc.write();
         out = dir / "run";
@@ -347,6 +347,8 @@ TEST_CASE("analyse reports the known deposit, mass balance, erosion, front and f
     text << rep.rdbuf();
     CHECK_THAT(text.str(), Catch::Contains("Takahashi") && Catch::Contains("no_dam") &&
                                Catch::Contains("Figures against the field observations"));
+    // building_1 took no force in the base run, but the field says the flow reached it.
+    CHECK_THAT(text.str(), Catch::Contains("force on building_1 (kN): not reached | 0.0 | reached | **differs**"));
     CHECK(fs::is_regular_file(a / "figures" / "deposit_map.png"));
     if (s["outputs"]["figures_problem"] == "")
         for (const char* png : {"zone_volumes", "erosion", "front", "forces", "energy", "scenarios"})
@@ -381,6 +383,11 @@ TEST_CASE("analyse rejects bad input with the file, what and what is expected", 
         CHECK(gap.exitCode == 2);
         CHECK_THAT(gap.output, Catch::Contains("particles_000001.h5 is missing"));
         CHECK_FALSE(fs::exists(copy / "analyse"));
+    }
+    SECTION("a reached structure that is not in the zones") {
+        const auto r = f.analyse("--set 'analyse.field.structures_reached=[\"kindergarten\"]'");
+        CHECK(r.exitCode == 2);
+        CHECK_THAT(r.output, Catch::Contains("analyse.field.structures_reached = 'kindergarten': no structure"));
     }
     SECTION("field deposits without a volume each") {
         const auto r = f.analyse("--set 'analyse.field.deposit_volumes_m3=[1.0]'");
