@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 
@@ -84,7 +85,15 @@ std::string erosion(FigureSet& fig, const RunAnalysis& a, const Observations& ob
     }
     if (s.empty()) return "";
     writeBlocks(fig.dir() / "erosion.dat", s);
-    std::string body = "set title 'Flow and erosion depth at the monitors'\nset xlabel 'time (s)'\nset ylabel 'depth (m)'\n";
+    // The y range holds the data and the field band (autoscaling would leave the band out
+    // while the flow has not reached the monitor).
+    double lo = 0, hi = obs.maxErosion ? obs.maxErosion->second : 0;
+    for (const auto& x : s)
+        for (double y : x.y)
+            if (std::isfinite(y)) lo = std::min(lo, y), hi = std::max(hi, y);
+    std::string body = fmt::format("set title 'Flow and erosion depth at the monitors'\nset xlabel 'time (s)'\n"
+                                   "set ylabel 'depth (m)'\nset autoscale xfix\nset yrange [{}:{}]\n",
+                                   lo - 0.05 * (hi - lo), hi > lo ? hi + 0.15 * (hi - lo) : lo + 1);
     if (obs.maxErosion)
         body += fmt::format("set object 1 rect from graph 0, first {} to graph 1, first {} fc rgb '#f4d6a0' "
                             "fillstyle solid 0.5 noborder behind\nset label 1 'field: max erosion {}-{} m' at graph "
