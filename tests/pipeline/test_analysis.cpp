@@ -6,12 +6,16 @@
 #include "pipeline/analysis/Deposition.hpp"
 #include "pipeline/analysis/Erosion.hpp"
 #include "pipeline/analysis/FrontTracker.hpp"
+#include "pipeline/analysis/ProbeTable.hpp"
 #include "pipeline/analysis/Takahashi.hpp"
+#include "terrain/Error.hpp"
+#include "TestSupport.hpp"
 #include "SyntheticDem.hpp"
 
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <fstream>
 #include <iostream>
 
 using namespace sabo;
@@ -209,4 +213,32 @@ TEST_CASE("the deposit map frames the zones and the deposit with a 40 m margin",
     CHECK(l.world.xmax == Approx(309.5 + 40));
     CHECK(l.world.ymax == Approx(349.5 + 40));
     CHECK(std::max(l.mapWidth / 1100, l.mapHeight / 1200) == Approx(1));  // fills the width or the height
+}
+
+TEST_CASE("erosion stabilises from the first sample after which it stays within the tolerance", "[analysis][erosion]") {
+    const std::vector<double> t = {0, 1, 2, 3, 4, 5};
+    CHECK(*stabilisationTime(t, {0, 0.5, 0.98, 1.02, 1.0, 1.01}, 0.05) == 2.0);
+    CHECK_FALSE(stabilisationTime(t, {0, 0.2, 0.4, 0.6, 0.8, 1.0}, 0.05));  // still growing at the end
+    CHECK(*stabilisationTime(t, {1, 1, 1, 1, 1, 1}, 0.05) == 0.0);
+    CHECK_FALSE(stabilisationTime({}, {}, 0.05));
+}
+
+TEST_CASE("probes.csv is read by column name, with both namings of the wall forces", "[analysis][probes]") {
+    test::ScratchDir dir("probes");
+    std::ofstream(dir / "p.csv") << "time_s,dt_criterion,dam_fx_N,dam_fy_N,dam_fz_N,hut_slurry_fx_N,hut_slurry_fy_N,"
+                                    "hut_slurry_fz_N,hut_debris_fx_N,hut_debris_fy_N,hut_debris_fz_N\n"
+                                    "0,cfl,1,2,3,4,5,6,7,8,9\n0.5,force,10,20,30,40,50,60,70,80,90\n";
+    const ProbeTable t = ProbeTable::read(dir / "p.csv");
+    CHECK(t.rows() == 2);
+    CHECK(t.time() == std::vector<double>{0, 0.5});
+    CHECK(std::isnan(t.column("dt_criterion")[0]));  // text reads as NaN
+    CHECK(t.force("dam", ProbeTable::Phase::Slurry)->fz == std::vector<double>{3, 30});  // SPH-only naming
+    CHECK_FALSE(t.force("dam", ProbeTable::Phase::Debris));
+    CHECK(t.force("hut", ProbeTable::Phase::Slurry)->fx == std::vector<double>{4, 40});
+    CHECK(t.force("hut", ProbeTable::Phase::Debris)->fy == std::vector<double>{8, 80});
+    CHECK_THROWS_WITH(t.column("nope"), Catch::Contains("p.csv: no column 'nope'"));
+
+    std::ofstream(dir / "bad.csv") << "time_s,a\n0,1\n1\n";
+    CHECK_THROWS_WITH(ProbeTable::read(dir / "bad.csv"), Catch::Contains("bad.csv: line 3 has 1 cells, the header 2"));
+    CHECK_THROWS_AS(ProbeTable::read(dir / "missing.csv"), InputError);
 }
