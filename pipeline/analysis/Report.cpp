@@ -33,7 +33,8 @@ void deposit(std::ostream& o, const RunAnalysis& a, const Observations& obs, con
     o << "## 1. Deposit\n\n"
       << fmt::format("Net deposit at t = {:.2f} s: material slower than {} m/s spread onto the DEM cells by its "
                      "own volume (SPH mass / density; grains solid / (1 - {:.2f})), minus the pre-event sediment "
-                     "bed: `deposit_depth.tif`. Deposited {} m³ in all; maximum depth **{} m**{}.\n\n",
+                     "bed: `deposit_depth.tif`. Deposited {} m³ in all; maximum depth **{} m**{}. Where slurry fills the "
+                     "pores of deposited grains it is counted again: with grains, depths are an upper bound.\n\n",
                      a.endTime, s.restSpeed, s.bedPorosity, f0(a.deposit.volume), f2(a.deposit.maxDepth),
                      a.deposit.maxDepth > 0 ? fmt::format(" at ({:.1f}, {:.1f})", a.deposit.maxAt.x, a.deposit.maxAt.y)
                                             : std::string(" (nothing at rest)"))

@@ -139,7 +139,9 @@ RunAnalysis analyseRun(const TerrainData& terrain, const SimulateRun& run, const
     a.hazards = hazards.maps();
     readSimulateMaxima(run, dem, s.hazardMinDepth, a);
 
-    // Deposit: material at rest at the end minus the pre-event bed; and all material.
+    // Deposit: material at rest at the end minus the pre-event bed; and all material. Grains
+    // count with their pores (solid / (1 - n)), as the bed they came from; slurry that sits in
+    // those pores is then counted twice, so with grains this is an upper bound.
     DepositParticles atRest, all;
     auto everything = [](std::size_t) { return true; };
     appendDeposit(atRest, slurryEnd, 1.0, 1.0, [&](std::size_t k) { return slurryEnd.speed[k] < s.restSpeed; });
