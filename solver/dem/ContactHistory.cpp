@@ -18,6 +18,14 @@ void ContactHistory::addRows(std::size_t n) {
     }
 }
 
+void ContactHistory::restore(const Rows& rows) {
+    capacity_ = rows.capacity;
+    reset(rows.count.size());
+    count_[prev_] = rows.count;
+    key_[prev_] = rows.key;
+    spring_[prev_] = rows.spring;
+}
+
 void ContactHistory::grow() {
     const int old = capacity_;
     capacity_ *= 2;

@@ -52,6 +52,18 @@ public:
     // Number of stored springs of row i from the last committed pass.
     int count(std::size_t i) const { return count_[prev_][i]; }
 
+    // The committed pass, for checkpoints: row i holds count[i] (key, spring) pairs at
+    // slots i * capacity ...
+    struct Rows {
+        int capacity = 16;
+        std::vector<int> count;
+        std::vector<std::int64_t> key;
+        std::vector<ContactSprings> spring;
+    };
+    Rows committed() const { return {capacity_, count_[prev_], key_[prev_], spring_[prev_]}; }
+    // Replaces the history by `rows` as the previous pass (the current one is scratch).
+    void restore(const Rows& rows);
+
 private:
     int capacity_;
     int prev_ = 0;

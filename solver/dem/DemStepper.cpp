@@ -89,6 +89,28 @@ void DemStepper::admitNewGrains() {
     rebuildNeighboursIfNeeded(std::numeric_limits<double>::infinity());
 }
 
+DemState DemStepper::state() const {
+    return {time_, substeps_, rebuilds_, forcesValid_, xAtBuild_, neighbourStart_, neighbours_, partForce_,
+            history_.committed()};
+}
+
+void DemStepper::resume(const DemState& s) {
+    if (!ready_) throw std::logic_error("DemStepper::resume before initialize()");
+    const std::size_t n = grains_.size();
+    if (s.history.count.size() != n || s.neighbourStart.size() != n + 1 || s.partForce.size() != partForce_.size())
+        throw std::invalid_argument("DemStepper::resume: the state does not match the grains or walls");
+    time_ = s.time;
+    substeps_ = s.substeps;
+    rebuilds_ = s.rebuilds;
+    forcesValid_ = s.forcesValid;
+    xAtBuild_ = s.xAtBuild;
+    neighbourStart_ = s.neighbourStart;
+    neighbours_ = s.neighbours;
+    partForce_ = s.partForce;
+    history_.restore(s.history);
+    // The cell grid is only read when the lists are rebuilt, which rebuilds it first.
+}
+
 double DemStepper::estimateContactDuration() const {
     // omega^2 = K_n / m_eff <= min(a_k, a_l) (1/m_k + 1/m_l) <= 2 max_k a_k / m_k with
     // a = NORMK K R (or |NORMK|): a bound for every possible pair. Walls: K_c / m_k.

@@ -26,6 +26,18 @@
 
 namespace sabo::solver::dem {
 
+// What the stepper carries between advances besides the grain arrays (checkpoints: with
+// the grains restored, resume() continues bit-identically).
+struct DemState {
+    double time = 0.0;
+    std::int64_t substeps = 0, rebuilds = 0;
+    bool forcesValid = false;
+    std::vector<Vec3> xAtBuild;                             // positions at the last list build
+    std::vector<std::uint32_t> neighbourStart, neighbours;  // the Verlet lists (CSR)
+    std::vector<Vec3> partForce;                            // N, mean over the last advance
+    ContactHistory::Rows history;
+};
+
 class DemStepper {
 public:
     // Validates params and materials (throws sabo::InputError).
@@ -63,6 +75,10 @@ public:
     std::int64_t substepCount() const { return substeps_; }
     std::int64_t rebuildCount() const { return rebuilds_; }
     const ContactHistory& history() const { return history_; }
+
+    DemState state() const;
+    // After initialize() on the checkpointed grains: restores lists, springs and counters.
+    void resume(const DemState& state);
 
 private:
     void checkGrains(std::size_t from) const;

@@ -2,6 +2,7 @@
 
 #include <sstream>
 
+#include "solver/io/GrainFields.hpp"
 #include "solver/io/Hdf5.hpp"
 #include "solver/io/ParticleFields.hpp"
 
@@ -29,6 +30,76 @@ struct Scalar {
 template <> struct Scalar<Vec3> { using type = double; };
 template <> struct Scalar<Sym3> { using type = double; };
 
+std::vector<Vec3> readVec3s(const hdf5::Group& g, const std::string& name) {
+    const std::size_t n = g.shape(name).rows;
+    std::vector<Vec3> v(n);
+    g.read(name, reinterpret_cast<double*>(v.data()), {n, 3});
+    return v;
+}
+void writeVec3s(const hdf5::Group& g, const std::string& name, const std::vector<Vec3>& v) {
+    g.write(name, reinterpret_cast<const double*>(v.data()), {v.size(), 3});
+}
+template <class To, class From>
+std::vector<To> convert(const std::vector<From>& v) {
+    return {v.begin(), v.end()};
+}
+
+void writeGrains(const hdf5::Group& root, const GrainCheckpoint& c) {
+    const hdf5::Group gg = root.createGroup("grains");
+    const std::size_t n = c.grains.size();
+    forEachGrainField(c.grains, [&](const char* name, const auto& field) {
+        using T = typename std::decay_t<decltype(field)>::value_type;
+        constexpr int k = componentsOf<T>();
+        gg.write(name, reinterpret_cast<const typename Scalar<T>::type*>(field.data()), {n, k > 1 ? std::size_t(k) : 0});
+    });
+    const dem::DemState& d = c.dem;
+    const hdf5::Group dg = root.createGroup("dem");
+    dg.setAttribute("time", d.time);
+    dg.setAttribute("substeps", d.substeps);
+    dg.setAttribute("rebuilds", d.rebuilds);
+    dg.setAttribute("forces_valid", std::int64_t(d.forcesValid));
+    dg.setAttribute("step_cap", c.stepCap);
+    dg.setAttribute("history_capacity", std::int64_t(d.history.capacity));
+    writeVec3s(dg, "x_at_build", d.xAtBuild);
+    dg.write("neighbour_start", convert<std::int64_t>(d.neighbourStart));
+    dg.write("neighbours", convert<std::int64_t>(d.neighbours));
+    writeVec3s(dg, "part_forces", d.partForce);
+    dg.write("history_count", convert<std::int32_t>(d.history.count));
+    dg.write("history_key", d.history.key);
+    static_assert(sizeof(dem::ContactSprings) == 6 * sizeof(double));
+    dg.write("history_springs", reinterpret_cast<const double*>(d.history.spring.data()), {d.history.spring.size(), 6});
+}
+
+GrainCheckpoint readGrains(const hdf5::Group& root) {
+    GrainCheckpoint c;
+    const hdf5::Group gg = root.group("grains");
+    const std::size_t n = gg.shape("position").rows;
+    forEachGrainField(c.grains, [&](const char* name, auto& field) {
+        using T = typename std::decay_t<decltype(field)>::value_type;
+        constexpr int k = componentsOf<T>();
+        field.resize(n);
+        gg.read(name, reinterpret_cast<typename Scalar<T>::type*>(field.data()), {n, k > 1 ? std::size_t(k) : 0});
+    });
+    const hdf5::Group dg = root.group("dem");
+    dem::DemState& d = c.dem;
+    d.time = dg.doubleAttribute("time");
+    d.substeps = dg.intAttribute("substeps");
+    d.rebuilds = dg.intAttribute("rebuilds");
+    d.forcesValid = dg.intAttribute("forces_valid") != 0;
+    c.stepCap = dg.doubleAttribute("step_cap");
+    d.history.capacity = static_cast<int>(dg.intAttribute("history_capacity"));
+    d.xAtBuild = readVec3s(dg, "x_at_build");
+    d.neighbourStart = convert<std::uint32_t>(dg.read<std::int64_t>("neighbour_start"));
+    d.neighbours = convert<std::uint32_t>(dg.read<std::int64_t>("neighbours"));
+    d.partForce = readVec3s(dg, "part_forces");
+    d.history.count = convert<int>(dg.read<std::int32_t>("history_count"));
+    d.history.key = dg.read<std::int64_t>("history_key");
+    const std::size_t slots = dg.shape("history_springs").rows;
+    d.history.spring.resize(slots);
+    dg.read("history_springs", reinterpret_cast<double*>(d.history.spring.data()), {slots, 6});
+    return c;
+}
+
 }  // namespace
 
 void writeCheckpoint(const std::filesystem::path& file, const Particles& particles, const Checkpoint& c) {
@@ -53,6 +124,7 @@ void writeCheckpoint(const std::filesystem::path& file, const Particles& particl
         sg.write("part_forces", reinterpret_cast<const double*>(c.state.partForces.data()), {c.state.partForces.size(), 3});
         const hdf5::Group rg = root.createGroup("run");
         for (const auto& [name, values] : c.run) rg.write(name, values);
+        if (c.grains) writeGrains(root, *c.grains);
         f.close();
     }
     std::filesystem::rename(tmp, file);
@@ -84,6 +156,7 @@ Checkpoint readCheckpoint(const std::filesystem::path& file, Particles& particle
     sg.read("part_forces", reinterpret_cast<double*>(c.state.partForces.data()), {parts, 3});
     const hdf5::Group rg = root.group("run");
     for (const std::string& name : rg.names()) c.run[name] = rg.read<double>(name);
+    if (root.exists("grains")) c.grains = readGrains(root);
     return c;
 }
 

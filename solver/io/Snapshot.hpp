@@ -24,15 +24,9 @@
 #include <vector>
 
 #include "solver/core/Particles.hpp"
+#include "solver/io/Xdmf.hpp"
 
 namespace sabo::solver::io {
-
-struct SnapshotInfo {
-    std::filesystem::path file;  // relative to the XDMF file's folder
-    double time = 0.0;           // s
-    std::int64_t step = 0;
-    std::size_t count = 0;       // particles
-};
 
 void writeSnapshot(const std::filesystem::path& file, const Particles& p, double time, std::int64_t step, int dim,
                    const std::vector<std::string>& materialNames);

@@ -261,7 +261,7 @@ TEST_CASE("simulate: hydrostatic column and 3D dam break with obstacle (tiny)", 
         CHECK(snaps.front().particles.size() == 6 * 10 * 4);  // 0.4/0.067 -> 6, 0.67/0.067 = 10, 0.3/0.067 -> 4
         CHECK(snaps.front().dim == 3);
         const std::string probes = readText(dir / "obstacle/simulate/probes.csv");
-        CHECK(probes.find("block_fx_N") != std::string::npos);
+        CHECK(probes.find("block_slurry_fx_N") != std::string::npos);
         CHECK(probes.find("tank.y+_fy_N") != std::string::npos);
         bool clear = true;  // inside the tank, outside the block
         for (const auto& s : snaps)
@@ -383,7 +383,7 @@ TEST_CASE("simulate: the dam-break surge flows around a 2D cylinder, not into it
     INFO("front reached x = " << reached << " m");
     CHECK(reached > 0.1 + 0.015);  // the surge passed the cylinder
     CHECK(outside);
-    CHECK(readText(dir / "out/simulate/probes.csv").find("cyl_fx_N") != std::string::npos);
+    CHECK(readText(dir / "out/simulate/probes.csv").find("cyl_slurry_fx_N") != std::string::npos);
 
     // A cylinder inside the water column is an overlap.
     const Run bad = simulate(withCylinder(0.03, 0.05), dir / "bad", tiny);

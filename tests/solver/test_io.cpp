@@ -224,7 +224,7 @@ TEST_CASE("io: probes file continues after the checkpoint step", "[io]") {
     test::ScratchDir dir("io-probes");
     const auto file = dir / "probes.csv";
     auto row = [](std::int64_t step) {
-        return io::ProbeRow{0.001 * step, 1e-4, step, "cfl", 0.5, {1, 2, 3}, {{0.1, 0.2, 0.3}}};
+        return io::ProbeRow{0.001 * step, 1e-4, step, "cfl", 0.5, {1, 2, 3}, {{0.1, 0.2, 0.3}}, 0.25, {{7, 8, 9}}};
     };
     {
         io::ProbeFile f(file, {"wall"});
@@ -235,8 +235,12 @@ TEST_CASE("io: probes file continues after the checkpoint step", "[io]") {
         f.write(row(4));
     }
     const std::string text = readText(file);
-    CHECK(text.rfind("time_s,step,dt_s,dt_criterion,kinetic_energy_J,momentum_x_Ns,momentum_y_Ns,momentum_z_Ns,"
-                     "wall_fx_N,wall_fy_N,wall_fz_N\n", 0) == 0);
+    CHECK(text.rfind("time_s,step,dt_s,dt_criterion,kinetic_energy_J,kinetic_energy_slurry_J,kinetic_energy_debris_J,"
+                     "momentum_x_Ns,momentum_y_Ns,momentum_z_Ns,wall_slurry_fx_N,wall_slurry_fy_N,wall_slurry_fz_N,"
+                     "wall_debris_fx_N,wall_debris_fy_N,wall_debris_fz_N\n", 0) == 0);
+    // Row: total energy = slurry + debris, then the slurry and the debris force of the part.
+    CHECK(text.find("0.001,1,0.0001,cfl,0.75,0.5,0.25,1,2,3,0.10000000000000001,0.20000000000000001,"
+                    "0.29999999999999999,7,8,9\n") != std::string::npos);
     CHECK(std::count(text.begin(), text.end(), '\n') == 1 + 4);
     CHECK(text.find(",5,") == std::string::npos);
     CHECK_THROWS_WITH(io::ProbeFile(file, {"other"}, 3), Catch::Contains("probes.csv") && Catch::Contains("columns"));

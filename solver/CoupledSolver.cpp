@@ -1,0 +1,131 @@
+#include "solver/CoupledSolver.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <fmt/format.h>
+#include <omp.h>
+
+#include "solver/coupling/DragLaw.hpp"
+#include "terrain/Error.hpp"
+
+namespace sabo::solver {
+
+void CouplingParams::validate(const std::string& where) const {
+    auto check = [&](bool ok, const char* key, double value, const char* expected) {
+        if (!ok) throw InputError(fmt::format("{}: {} must be {} (got {})", where, key, expected, value));
+    };
+    check(smoothing_length >= 0.0 && std::isfinite(smoothing_length), "smoothing_length", smoothing_length,
+          ">= 0 m (0: 1.5 x the largest grain diameter)");
+    check(forces.sphericity > 0.0 && forces.sphericity <= 1.0, "sphericity", forces.sphericity, "in (0, 1]");
+    check(sampling.porosity_min > 0.0 && sampling.porosity_min < 1.0, "porosity_min", sampling.porosity_min,
+          "in (0, 1)");
+}
+
+CoupledSolver::CoupledSolver(Solver sph, dem::DemStepper dem, CouplingParams params)
+    : sph_(std::move(sph)), dem_(std::move(dem)), params_(std::move(params)) {
+    params_.validate();
+    for (const auto& m : sph_.materials()) muOfMaterial_.push_back(m.mu);
+    sph_.setExternalForces([this](double dt) { couple(dt); });
+}
+
+void CoupledSolver::addWalls(const TriangleSurface& surface, const std::string& where) {
+    sph_.addWalls(surface, where);
+    dem_.addWalls(surface, where);
+}
+
+const std::vector<Vec3>& CoupledSolver::debrisPartForces() const {
+    return dem_.partForces().size() == sph_.partNames().size() ? dem_.partForces() : noParts_;
+}
+
+namespace {
+void checkSetup(const Solver& sph, const dem::DemStepper& dem) {
+    if (dem.grains().size() == 0) return;
+    if (sph.config().dim != 3)
+        throw InputError(fmt::format("coupling: grains need a 3D run (simulate.dimension = 3; got {}): a grain is a "
+                                     "sphere, and its volume cannot enter a plane-flow porosity",
+                                     sph.config().dim));
+    if (dem.partNames() != sph.partNames())
+        throw InputError("coupling: the grains and the fluid must see the same walls (CoupledSolver::addWalls)");
+}
+}  // namespace
+
+void CoupledSolver::prepare() {
+    checkSetup(sph_, dem_);
+    const double rMax = dem_.grains().maxRadius();
+    const double hc = params_.smoothing_length > 0.0 ? params_.smoothing_length
+                      : rMax > 0.0                   ? 1.5 * 2.0 * rMax
+                                                     : sph_.kernel().h();
+    kernel_ = std::make_unique<Kernel>(sph_.config().kernel, sph_.config().dim, hc);
+    noParts_.assign(sph_.partNames().size(), Vec3::Zero());
+    ready_ = true;
+    dem_.initialize();
+}
+
+void CoupledSolver::initialize() {
+    prepare();
+    sph_.initialize();  // runs couple(0): the coupling forces at t = 0
+}
+
+void CoupledSolver::resume(const SolverState& sphState, const dem::DemState& demState, double stepCap) {
+    prepare();
+    dem_.resume(demState);
+    stepCap_ = stepCap;
+    sph_.setStepCap(stepCap_);
+    sph_.resume(sphState);
+}
+
+StepInfo CoupledSolver::step() {
+    if (!ready_) throw std::logic_error("CoupledSolver::step before initialize() or resume()");
+    const double start = omp_get_wtime(), inCoupling = times_.dem + times_.coupling;
+    const StepInfo info = sph_.step();
+    times_.sph += (omp_get_wtime() - start) - (times_.dem + times_.coupling - inCoupling);
+    return info;
+}
+
+void CoupledSolver::couple(double dt) {
+    dem::Grains& G = dem_.grains();
+    if (G.size() == 0) return;
+    const double t0 = omp_get_wtime();
+    if (dt > 0.0) dem_.advance(dt);  // under last step's fExt
+    const double t1 = omp_get_wtime();
+    Particles& P = sph_.particles();
+    grainGrid_.build(G.x, kernel_->support());
+    coupling::sampleFluidAtGrains(P, sph_.cellGrid(), G, grainGrid_, *kernel_, muOfMaterial_, params_.sampling,
+                                  sampled_);
+    coupling::grainFluidForces(G, sampled_, params_.forces, force_);
+    G.fExt = force_;
+    if (params_.forces.reaction)
+        coupling::addReactionToFluid(P, G, grainGrid_, *kernel_, sampled_, force_, P.a);
+    stepCap_ = dragRelaxationCap();
+    sph_.setStepCap(stepCap_);
+    times_.dem += t1 - t0;
+    times_.coupling += omp_get_wtime() - t1;
+}
+
+// The drag is held constant over an advance (explicit in the slip): stable for dt < 2 tau
+// with tau = m / (dF_d/d|u-v|) ~ m / (beta V / (1 - eps)); 0.2 tau keeps it accurate.
+double CoupledSolver::dragRelaxationCap() const {
+    if (!params_.forces.drag) return std::numeric_limits<double>::infinity();
+    const dem::Grains& G = dem_.grains();
+    double tauMin = std::numeric_limits<double>::infinity();
+    const auto n = static_cast<std::int64_t>(G.size());
+#pragma omp parallel for schedule(static) reduction(min : tauMin) if (n >= 4096)
+    for (std::int64_t k = 0; k < n; ++k) {
+        if (!(sampled_.shepard[k] > 0.0)) continue;
+        const coupling::DragInput in{sampled_.porosity[k], 2.0 * G.radius[k], params_.forces.sphericity,
+                                     sampled_.rho[k], sampled_.mu[k]};
+        const double slip = (sampled_.velocity[k] - G.v[k]).norm();
+        const double K = coupling::dragCoefficientPerSolidFraction(in, slip) * dem::sphereVolume(G.radius[k]);
+        if (K > 0.0) tauMin = std::min(tauMin, G.m[k] / K);
+    }
+    return 0.2 * tauMin;
+}
+
+double kineticEnergy(const dem::Grains& G) {
+    double e = 0.0;
+    for (std::size_t k = 0; k < G.size(); ++k)
+        e += 0.5 * G.m[k] * G.v[k].squaredNorm() + 0.5 * G.inertia[k] * G.w[k].squaredNorm();
+    return e;
+}
+
+}  // namespace sabo::solver

@@ -1,0 +1,111 @@
+#pragma once
+// The SPH-DEM-FEM coupled run (PHYSICS.md sections 3-5). The SPH Solver owns the time step;
+// inside each of its steps, once the fluid is at the new positions and has met the walls
+// (Solver::setExternalForces), the grains
+//   1. advance over the same dt (DemStepper sub-cycles at <= t_c/20) under the coupling
+//      forces of the previous evaluation, touching each other and the same rigid walls as
+//      the fluid (DEM-FEM contact, per-part reactions kept apart from the fluid's);
+//   2. sample the fluid at their new positions (FluidAtGrains: porosity, fluid velocity,
+//      pressure gradient, with the coupling kernel of smoothing length h_c);
+//   3. get drag + buoyancy (GrainFluidForces; held in Grains::fExt for the next advance), and
+//      the fluid gets the equal and opposite reaction in its accelerations before its
+//      closing half kick.
+// With a constant dt the fluid receives exactly minus the grains' coupling impulse (half
+// kick of this step + half kick of the next = one advance under fExt); with a varying dt
+// they differ by (dt_n - dt_{n+1})/2 F per step.
+// Step limit: the SPH criteria (the reaction is part of the accelerations the force
+// criterion reads), plus 0.2 x the grains' drag relaxation time m / (dF_d/dv), since the
+// drag is held constant over an advance; DEM contact stiffness only sets the sub-step.
+// Both solvers are gather-style: bit-identical results for any thread count.
+//
+//   CoupledSolver run(std::move(sph), std::move(dem), coupling);
+//   run.addWalls(openBox(lo, hi, 3));   // walls for the fluid and the grains
+//   run.initialize();
+//   while (run.time() < tEnd) run.step();
+#include <limits>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "solver/Solver.hpp"
+#include "solver/coupling/GrainFluidForces.hpp"
+#include "solver/dem/DemStepper.hpp"
+
+namespace sabo::solver {
+
+struct CouplingParams {
+    // h_c, m, >= 0; 0: 1.5 x the largest grain diameter. The porosity sum counts the grain
+    // itself, so a lone grain sees eps = 1 - d^3 / (6 h_c^3): h_c >= 1.5 d keeps eps >= 0.95.
+    double smoothing_length = 0.0;
+    coupling::GrainFluidParams forces;   // sphericity; drag, buoyancy, reaction switches
+    coupling::SamplingParams sampling;   // porosity clip, pressure-gradient form
+    void validate(const std::string& where = "coupling") const;
+};
+
+// Wall-clock seconds spent in each phase since construction (for benchmarks).
+struct PhaseTimes {
+    double sph = 0.0, dem = 0.0, coupling = 0.0;
+};
+
+class CoupledSolver {
+public:
+    // Throws sabo::InputError for bad params. The grains may be added later, before initialize().
+    CoupledSolver(Solver sph, dem::DemStepper dem, CouplingParams params);
+    CoupledSolver(const CoupledSolver&) = delete;  // the SPH solver's hook points at this object
+    CoupledSolver& operator=(const CoupledSolver&) = delete;
+
+    Solver& sph() { return sph_; }
+    const Solver& sph() const { return sph_; }
+    dem::DemStepper& dem() { return dem_; }
+    const dem::DemStepper& dem() const { return dem_; }
+    const CouplingParams& params() const { return params_; }
+    // The kernel of the coupling (h_c); valid after initialize().
+    const Kernel& couplingKernel() const { return *kernel_; }
+
+    // Adds walls to both the fluid and the grains (same part names, same order). Walls
+    // added to one solver directly must also be added to the other before initialize().
+    void addWalls(const TriangleSurface& surface, const std::string& where = "walls");
+    const std::vector<std::string>& partNames() const { return sph_.partNames(); }
+    // Force on each part: of the fluid at the last rate evaluation, of the grains averaged
+    // over the last DEM advance, N.
+    const std::vector<Vec3>& slurryPartForces() const { return sph_.partForces(); }
+    const std::vector<Vec3>& debrisPartForces() const;
+
+    // Initializes both solvers and evaluates the coupling forces at t = 0.
+    void initialize();
+    // Continues from a checkpoint: fluid particles, grains and their states restored
+    // (Solver::resume, DemStepper::initialize + resume done here), stepCap the value
+    // stepCap() had when the checkpoint was written.
+    void resume(const SolverState& sphState, const dem::DemState& demState, double stepCap);
+
+    StepInfo step();
+    double time() const { return sph_.time(); }
+    std::int64_t stepCount() const { return sph_.stepCount(); }
+    double stepCap() const { return stepCap_; }  // the drag limit on the next dt, s
+
+    const coupling::FluidAtGrains& fluidAtGrains() const { return sampled_; }
+    const PhaseTimes& phaseTimes() const { return times_; }
+
+private:
+    void prepare();  // coupling kernel, checks, DemStepper::initialize
+    void couple(double dt);  // the hook: advance the grains, sample, forces, reaction
+    double dragRelaxationCap() const;
+
+    Solver sph_;
+    dem::DemStepper dem_;
+    CouplingParams params_;
+    std::unique_ptr<Kernel> kernel_;
+    CellGrid grainGrid_;
+    coupling::FluidAtGrains sampled_;
+    std::vector<Vec3> force_;
+    std::vector<double> muOfMaterial_;
+    std::vector<Vec3> noParts_;
+    double stepCap_ = std::numeric_limits<double>::infinity();
+    PhaseTimes times_;
+    bool ready_ = false;
+};
+
+// Kinetic energy of the grains, translation + rotation, J (serial: fixed order).
+double kineticEnergy(const dem::Grains& grains);
+
+}  // namespace sabo::solver
