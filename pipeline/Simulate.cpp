@@ -29,6 +29,7 @@
 #include "pipeline/SimulateSetup.hpp"
 #include "pipeline/TerrainSimulate.hpp"
 #include "solver/io/Checkpoint.hpp"
+#include "solver/io/GrainSnapshot.hpp"
 #include "solver/io/Probes.hpp"
 #include "solver/io/Snapshot.hpp"
 #include "solver/io/Walls.hpp"
@@ -39,6 +40,7 @@ namespace sabo {
 namespace fs = std::filesystem;
 namespace io = solver::io;
 using solver::Vec3;
+namespace dem = solver::dem;
 
 namespace {
 
@@ -113,7 +115,10 @@ int simulate(const CaseFile& cf, const SimulateOptions& o) {
                                      resumeFrom.string()));
 
     // 2. Solver with walls and particles (fresh: overlap checked here, still before output).
-    solver::Solver solver = buildSolver(sc, !o.resume);
+    const std::unique_ptr<solver::CoupledSolver> run = buildCoupledSolver(sc, !o.resume);
+    solver::Solver& solver = run->sph();
+    const dem::Grains& grains = run->dem().grains();
+    const bool hasGrains = !sc.grains.empty();
     std::vector<std::string> materialNames;
     for (const auto& m : sc.materials) materialNames.push_back(m.name);
     const std::size_t parts = solver.partNames().size();
@@ -124,6 +129,12 @@ int simulate(const CaseFile& cf, const SimulateOptions& o) {
     StagedOutput staged(o.outDir, {stage}, o.resume ? StagedOutput::Start::Continue : StagedOutput::Start::Fresh);
     const fs::path dir = staged.partial(stage);
     io::SnapshotSeries series(dir, sc.config.dim, materialNames);
+    std::optional<io::GrainSnapshotSeries> grainSeries;  // same index and times as `series`
+    if (hasGrains) grainSeries.emplace(dir, sc.grains.materialNames());
+    auto writeSnapshot = [&](double t, std::int64_t step) {
+        series.write(solver.particles(), t, step);
+        if (grainSeries) grainSeries->write(grains, t, step);
+    };
     std::vector<solver::TriangleSurface> walls;
     for (const auto& r : sc.rigids) walls.push_back(r.surface);
     io::writeWalls(dir, walls);
@@ -139,7 +150,8 @@ int simulate(const CaseFile& cf, const SimulateOptions& o) {
                          grains);
     }
     Schedule outputs{sc.outputInterval}, probeRows{sc.probeInterval}, checkpoints{sc.checkpointInterval};
-    std::vector<Vec3> impulse(parts, Vec3::Zero());  // on each part since the last probe row, N s
+    std::vector<Vec3> impulse(parts, Vec3::Zero());  // of the fluid on each part since the last probe row, N s
+    std::vector<Vec3> impulseDebris(parts, Vec3::Zero());  // of the grains
     double probeSince = 0.0;
     std::unique_ptr<io::ProbeFile> probes;
     // Terrain runs: front chainage, fastest particle, slurry depth at the monitors.
@@ -161,19 +173,25 @@ int simulate(const CaseFile& cf, const SimulateOptions& o) {
     double energyBound = std::numeric_limits<double>::infinity();  // set once the particles exist
 
     auto writeCheckpoint = [&] {
-        std::vector<double> J;
+        std::vector<double> J, JD;
         for (const Vec3& j : impulse) J.insert(J.end(), {j.x(), j.y(), j.z()});
+        for (const Vec3& j : impulseDebris) JD.insert(JD.end(), {j.x(), j.y(), j.z()});
         io::Checkpoint c{solver.state(), solver.partNames(), materialNames, sc.fingerprint(),
                          {{"schedule", {outputs.next, probeRows.next, checkpoints.next, double(series.snapshots().size())}},
                           {"probe_impulse", J},
-                          {"probe_since", {probeSince}}}};
+                          {"probe_impulse_debris", JD},
+                          {"probe_since", {probeSince}}},
+                         std::nullopt};
         c.run["max_speed"] = {maxSpeed, maxSpeedAt};
         if (hazard) c.run["hazard_maxima"] = hazard->state();
+        if (hasGrains) c.grains = io::GrainCheckpoint{grains, run->dem().state(), run->stepCap()};
         io::writeCheckpoint(dir / checkpointName, solver.particles(), c);
     };
     auto writeProbe = [&](const solver::StepInfo& s, bool instantaneous) {
         io::ProbeRow row{s.time, s.dt, s.step, std::string(solver::toString(s.criterion)),
-                         kineticEnergy(solver.particles()), momentum(solver.particles()), {}, {}};
+                         kineticEnergy(solver.particles()), momentum(solver.particles()), {}, solver::kineticEnergy(grains),
+                         {}, {}};
+        for (std::size_t k = 0; k < grains.size(); ++k) row.momentum += grains.m[k] * grains.v[k];
         if (flow) row.extras = flow->sample(solver.particles());
         if (hazard) hazard->sample(solver.particles());
         for (const Vec3& v : solver.particles().v)
@@ -187,14 +205,20 @@ int simulate(const CaseFile& cf, const SimulateOptions& o) {
         }
         const double span = s.time - probeSince;
         for (std::size_t k = 0; k < parts; ++k)
-            row.partForces.push_back(instantaneous || !(span > 0) ? solver.partForces()[k] : Vec3(impulse[k] / span));
-        if (!std::isfinite(row.kineticEnergy) || row.kineticEnergy > energyBound)
+        {
+            const bool now = instantaneous || !(span > 0);
+            row.partForces.push_back(now ? solver.partForces()[k] : Vec3(impulse[k] / span));
+            row.debrisForces.push_back(now ? run->debrisPartForces()[k] : Vec3(impulseDebris[k] / span));
+        }
+        const double energy = row.kineticEnergy + row.kineticEnergyDebris;
+        if (!std::isfinite(energy) || energy > energyBound)
             throw std::runtime_error(fmt::format("the run diverged at t = {} s (step {}, dt = {:.3g} s limited by {}): "
                                                  "kinetic energy {:.4g} J exceeds twice the energy available to the "
                                                  "flow ({:.4g} J); try a smaller simulate.cfl or a larger material c0",
-                                                 s.time, s.step, s.dt, row.criterion, row.kineticEnergy, energyBound));
+                                                 s.time, s.step, s.dt, row.criterion, energy, energyBound));
         probes->write(row);
         std::fill(impulse.begin(), impulse.end(), Vec3::Zero());
+        std::fill(impulseDebris.begin(), impulseDebris.end(), Vec3::Zero());
         probeSince = s.time;
     };
 
@@ -208,27 +232,42 @@ int simulate(const CaseFile& cf, const SimulateOptions& o) {
         outputs.next = sched.at(0), probeRows.next = sched.at(1), checkpoints.next = sched.at(2);
         const auto& J = c.run.at("probe_impulse");
         for (std::size_t k = 0; k < parts; ++k) impulse[k] = {J.at(3 * k), J.at(3 * k + 1), J.at(3 * k + 2)};
+        if (hasGrains) {
+            const auto& JD = c.run.at("probe_impulse_debris");
+            for (std::size_t k = 0; k < parts; ++k) impulseDebris[k] = {JD.at(3 * k), JD.at(3 * k + 1), JD.at(3 * k + 2)};
+        }
         probeSince = c.run.at("probe_since").at(0);
         if (hazard) hazard->restore(c.run.at("hazard_maxima"));
         maxSpeed = c.run.at("max_speed").at(0), maxSpeedAt = c.run.at("max_speed").at(1);
         machWarned = maxSpeed > 0.1 * c0Min;
-        solver.resume(c.state);
+        if (hasGrains != c.grains.has_value())
+            throw InputError(fmt::format("{}: --resume: the checkpoint {} {} grains but the case {}", cf.file().string(),
+                                         resumeFrom.string(), c.grains ? "has" : "has no", hasGrains ? "has" : "has none"));
+        if (c.grains) {
+            run->dem().grains() = c.grains->grains;
+            run->resume(c.state, c.grains->dem, c.grains->stepCap);
+        } else {
+            run->resume(c.state, {}, std::numeric_limits<double>::infinity());
+        }
         series.resumeAfter(static_cast<std::size_t>(sched.at(3)));
+        if (grainSeries) grainSeries->resumeAfter(static_cast<std::size_t>(sched.at(3)));
         probes = std::make_unique<io::ProbeFile>(dir / "probes.csv", solver.partNames(), c.state.step, flowColumns);
         spdlog::info("simulate: resuming {} at t = {} s, step {} ({} snapshots so far)", resumeFrom.string(),
                      solver.time(), solver.stepCount(), series.snapshots().size());
     } else {
-        solver.initialize();
+        run->initialize();
         probes = std::make_unique<io::ProbeFile>(dir / "probes.csv", solver.partNames(), -1, flowColumns);
         const solver::StepInfo start{0, 0.0, 0.0, solver::StepCriterion::Cfl};
         writeProbe(start, true);
         probeRows.advance(0.0);
-        series.write(solver.particles(), 0.0, 0);
+        writeSnapshot(0.0, 0);
         outputs.advance(0.0);
         checkpoints.advance(0.0);
     }
+    double grainMass = 0.0;
+    for (double m : grains.m) grainMass += m;
     const double mass0 = totalMass(solver.particles());
-    energyBound = 2.0 * mass0 * (sc.config.gravity.norm() * sc.fallHeight + 0.5 * sc.velocityScale * sc.velocityScale);
+    energyBound = 2.0 * (mass0 + grainMass) * (sc.config.gravity.norm() * sc.fallHeight + 0.5 * sc.velocityScale * sc.velocityScale);
     spdlog::info("simulate: {} particles ({}D, L0 = {:.4g} m, h = {:.4g} m), {} materials (c0 = {:.4g} m/s for velocity "
                  "scale {:.4g} m/s), {} wall parts, {} threads; to t = {} s, snapshots every {} s",
                  solver.particles().size(), sc.config.dim, sc.config.particle_spacing, solver.kernel().h(),
@@ -242,14 +281,17 @@ int simulate(const CaseFile& cf, const SimulateOptions& o) {
     solver::StepInfo last{solver.stepCount(), solver.time(), 0.0, solver::StepCriterion::Cfl};
     try {
         while (solver.time() < sc.endTime) {
-            last = solver.step();
-            for (std::size_t k = 0; k < parts; ++k) impulse[k] += last.dt * solver.partForces()[k];
+            last = run->step();
+            for (std::size_t k = 0; k < parts; ++k) {
+                impulse[k] += last.dt * solver.partForces()[k];
+                impulseDebris[k] += last.dt * run->debrisPartForces()[k];
+            }
             if (probeRows.due(last.time)) {
                 writeProbe(last, false);
                 probeRows.advance(last.time);
             }
             if (outputs.due(last.time)) {
-                series.write(solver.particles(), last.time, last.step);
+                writeSnapshot(last.time, last.step);
                 outputs.advance(last.time);
             }
             if (checkpoints.due(last.time)) {
@@ -273,7 +315,7 @@ int simulate(const CaseFile& cf, const SimulateOptions& o) {
         }
         // 4. Last snapshot and probe row at the end time, summary, rename.
         if (series.snapshots().back().step != solver.stepCount())
-            series.write(solver.particles(), solver.time(), solver.stepCount());
+            writeSnapshot(solver.time(), solver.stepCount());
         if (probeSince != solver.time()) writeProbe(last, false);
         writeCheckpoint();
         if (hazard) hazard->write(dir);
@@ -310,6 +352,10 @@ int simulate(const CaseFile& cf, const SimulateOptions& o) {
         {"mass_kg", massEnd},
         {"mass_change_relative", mass0 > 0 ? (massEnd - mass0) / mass0 : 0.0},
         {"parts", solver.partNames()},
+        {"dem_grains", grains.size()},
+        {"dem_substeps", run->dem().substepCount()},
+        {"phase_seconds", {{"sph", run->phaseTimes().sph}, {"dem", run->phaseTimes().dem},
+                           {"coupling", run->phaseTimes().coupling}}},
     };
     if (sc.terrain) {
         std::size_t grains = 0;

@@ -2,6 +2,7 @@
 // meaning (README's case-file reference is generated from them). Defaults of the
 // numerical parameters are the solver's own (solver/core/SolverConfig.hpp, Material.hpp).
 #include "pipeline/Simulate.hpp"
+#include "pipeline/SimulateGrains.hpp"
 #include "pipeline/TerrainSimulate.hpp"
 
 #include "solver/core/Material.hpp"
@@ -135,6 +136,7 @@ std::vector<ParamSpec> simulateParameters() {
         {.key = "rigid[].group", .type = T::String, .defaultText = "(mesh: required)",
          .doc = "Physical group (part) of the mesh file to use."},
     };
+    for (auto& p : grainParameters()) all.push_back(p);
     for (auto& p : terrainSimulateParameters()) all.push_back(p);
     return all;
 }

@@ -234,6 +234,7 @@ SimulationCase readSimulationCase(const CaseFile& cf, const SimulationInputs& in
         sc.fluids = readFluids(cf, sc.materials, sc.config);
         sc.rigids = readRigids(cf, sc.config);
     }
+    sc.grains = readGrainCase(cf, sc.config.dim, sc.config.gravity);
     sc.endTime = cf.number("simulate.end_time");
     sc.outputInterval = cf.optionalNumber("simulate.output_interval").value_or(sc.endTime / 50.0);
     sc.probeInterval = cf.optionalNumber("simulate.probe_interval").value_or(sc.outputInterval / 10.0);
@@ -258,6 +259,13 @@ SimulationCase readSimulationCase(const CaseFile& cf, const SimulationInputs& in
         for (const Vec3& x : f.positions) {
             top = std::max(top, x.dot(up) + 0.5 * sc.config.particle_spacing);
             low = std::min(low, x.dot(up));
+        }
+    for (const auto& g : sc.grains.blocks)  // grains above the fluid fall as far
+        for (int corner = 0; corner < 8; ++corner) {
+            const auto& b = g.block;
+            const Vec3 x((corner & 1 ? b.hi : b.lo).x(), (corner & 2 ? b.hi : b.lo).y(), (corner & 4 ? b.hi : b.lo).z());
+            top = std::max(top, x.dot(up));
+            v0 = std::max(v0, b.velocity.norm());
         }
     for (const auto& r : sc.rigids)
         for (const Vec3& x : r.surface.nodes) low = std::min(low, x.dot(up));
@@ -303,7 +311,7 @@ std::string SimulationCase::fingerprint() const {
                          m.name, int(m.model), m.rho0, m.c0, m.gamma, m.p_cut, m.mu, m.tau_y, m.papanastasiou_m,
                          m.mu_max, m.shear_modulus, m.yield_stress, m.hardening_modulus);
     for (const auto& r : rigids) f += fmt::format(" rigid={}:{}:{}", r.name, r.type, r.surface.triangles.size());
-    return f;
+    return f + grains.fingerprint();
 }
 
 solver::Solver buildSolver(const SimulationCase& sc, bool fillParticles) {
@@ -361,6 +369,43 @@ solver::Solver buildSolver(const SimulationCase& sc, bool fillParticles) {
         }
     }
     return s;
+}
+
+std::unique_ptr<solver::CoupledSolver> buildCoupledSolver(const SimulationCase& sc, bool fillParticles) {
+    namespace dem = solver::dem;
+    const GrainCase& gc = sc.grains;
+    std::vector<dem::GrainMaterial> materials = gc.materials;
+    if (materials.empty()) materials.emplace_back();  // the stepper wants one; no grains use it
+    dem::DemStepper stepper(gc.dem, materials);
+    if (!gc.empty())
+        for (const auto& r : sc.rigids) stepper.addWalls(r.surface, fmt::format("{}: {} '{}'", sc.file, r.key, r.name));
+    if (fillParticles && !gc.empty()) {
+        dem::Grains& G = stepper.grains();
+        std::vector<std::size_t> start;
+        for (const auto& g : gc.blocks) {
+            start.push_back(G.size());
+            dem::fillPacked(G, g.block, fmt::format("{}: {}", sc.file, g.key));
+        }
+        start.push_back(G.size());
+        for (const auto& r : sc.rigids) {  // every grain in front of every wall, none deep inside
+            const double reach = 2.0 * G.maxRadius();
+            const solver::RigidSurface surface(r.surface, reach, r.key);
+            for (std::size_t b = 0; b + 1 < start.size(); ++b)
+                for (std::size_t i = start[b]; i < start[b + 1]; ++i) {
+                    double worst = std::numeric_limits<double>::infinity();
+                    surface.forEachPartHit(G.x[i], reach, [&](const solver::SurfaceHit& h) { worst = std::min(worst, h.distance); });
+                    const bool deep = r.forbidden && r.forbidden(G.x[i]);
+                    if (worst < G.radius[i] * (1 - 1e-9) || deep)
+                        throw InputError(fmt::format("{}: {} overlaps {} '{}' ({}): its grain at {} (radius {} m) is {}; "
+                                                     "grains must lie wholly in front of the walls",
+                                                     sc.file, gc.blocks[b].key, r.key, r.name, r.type, text(G.x[i]),
+                                                     G.radius[i],
+                                                     deep || worst < 0 ? "behind the wall"
+                                                                       : fmt::format("only {:.3g} m from it", worst)));
+                }
+        }
+    }
+    return std::make_unique<solver::CoupledSolver>(buildSolver(sc, fillParticles), std::move(stepper), gc.coupling);
 }
 
 }  // namespace sabo

@@ -7,11 +7,13 @@
 #include <array>
 #include <filesystem>
 #include <functional>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "pipeline/CaseFile.hpp"
+#include "pipeline/SimulateGrains.hpp"
 #include "solver/Solver.hpp"
 #include "terrain/Heightfield.hpp"
 
@@ -79,6 +81,7 @@ struct SimulationCase {
     std::vector<RigidPart> rigids;
     std::vector<SeededFluid> seeded;
     std::optional<TerrainRun> terrain;  // set for terrain cases
+    GrainCase grains;                   // [[grain_material]], [[grains]], [coupling]
     double endTime = 0, outputInterval = 0, probeInterval = 0, checkpointInterval = 0;
     double velocityScale = 0, fallHeight = 0;  // m/s, m
     int threads = 0;
@@ -93,5 +96,11 @@ SimulationCase readSimulationCase(const CaseFile& cf, const SimulationInputs& in
 // A solver with the case's walls; with fillParticles also the fluid blocks, after which
 // the fluid-wall overlap is checked (throws InputError naming both blocks).
 solver::Solver buildSolver(const SimulationCase& sc, bool fillParticles);
+
+// buildSolver's fluid with the DEM grains: with fillParticles the [[grains]] blocks, each
+// grain checked to lie in front of every wall by its radius; with grains in the case, the
+// walls are given to the grains too (DEM-FEM contact). Without grains the coupled solver
+// runs the SPH alone.
+std::unique_ptr<solver::CoupledSolver> buildCoupledSolver(const SimulationCase& sc, bool fillParticles);
 
 }  // namespace sabo

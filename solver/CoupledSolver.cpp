@@ -68,7 +68,7 @@ void CoupledSolver::initialize() {
 
 void CoupledSolver::resume(const SolverState& sphState, const dem::DemState& demState, double stepCap) {
     prepare();
-    dem_.resume(demState);
+    if (dem_.grains().size() > 0) dem_.resume(demState);
     stepCap_ = stepCap;
     sph_.setStepCap(stepCap_);
     sph_.resume(sphState);

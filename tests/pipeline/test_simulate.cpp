@@ -3,8 +3,10 @@
 // is conserved in every snapshot, no particle crosses a wall, a stopped or Ctrl-C'd run
 // resumed from its checkpoint equals an uninterrupted run byte for byte, and every bad
 // input exits with code 2 naming the key, leaving no DIR/simulate behind.
+#include "PipelineRun.hpp"
 #include "TestSupport.hpp"
 #include "mesh/SurfaceMesh.hpp"
+#include "solver/io/GrainSnapshot.hpp"
 #include "solver/io/Snapshot.hpp"
 
 #include <catch2/catch.hpp>
@@ -22,68 +24,18 @@
 #include <unistd.h>
 
 using namespace sabo;
+using namespace sabo::test::run;
 namespace fs = std::filesystem;
 
 namespace {
 
-std::string readText(const fs::path& p) {
-    std::ifstream in(p, std::ios::binary);
-    std::stringstream ss;
-    ss << in.rdbuf();
-    return ss.str();
-}
-
 fs::path caseFile(const std::string& name) { return test::sourceDir() / "data/cases" / name / "case.toml"; }
 
-struct Run {
-    int exitCode = -1;
-    std::string log;
-};
-
-// Starts the pipeline with `args` (stdout and stderr to `log`); returns the child's pid.
-pid_t start(const std::vector<std::string>& args, const fs::path& log) {
-    const pid_t pid = fork();
-    if (pid == 0) {
-        const int fd = open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-        dup2(fd, 1);
-        dup2(fd, 2);
-        std::vector<std::string> all = {test::pipelineExe().string()};
-        all.insert(all.end(), args.begin(), args.end());
-        std::vector<char*> argv;
-        for (auto& a : all) argv.push_back(a.data());
-        argv.push_back(nullptr);
-        execv(argv[0], argv.data());
-        _exit(127);
-    }
-    return pid;
-}
-
-// Waits for the child; one that runs past the deadline (a stalled time step) is killed
-// and reported as exit code -1, so a broken solver fails the test instead of hanging it.
-Run finish(pid_t pid, const fs::path& log, int deadlineSeconds = 120) {
-    int status = 0;
-    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(deadlineSeconds);
-    while (waitpid(pid, &status, WNOHANG) == 0) {
-        if (std::chrono::steady_clock::now() > deadline) {
-            kill(pid, SIGKILL);
-            waitpid(pid, &status, 0);
-            return {-1, readText(log) + "\n(killed after " + std::to_string(deadlineSeconds) + " s)"};
-        }
-        std::this_thread::sleep_for(std::chrono::milliseconds(5));
-    }
-    return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, readText(log)};
-}
-
-Run simulate(const fs::path& file, const fs::path& out, std::vector<std::string> extra) {
-    std::vector<std::string> args = {"simulate", "--case", file.string(), "--out", out.string(), "--threads", "1"};
-    args.insert(args.end(), extra.begin(), extra.end());
-    const fs::path log = out.string() + ".log";
-    return finish(start(args, log), log);
-}
-
-std::vector<fs::path> snapshotFiles(const fs::path& simulateDir) {
+// The snapshot files whose names start with `prefix` ("" = all: particles and grains).
+std::vector<fs::path> snapshotFiles(const fs::path& simulateDir, const std::string& prefix = "") {
     std::vector<fs::path> files;
-    for (const auto& e : fs::directory_iterator(simulateDir / "snapshots")) files.push_back(e.path());
+    for (const auto& e : fs::directory_iterator(simulateDir / "snapshots"))
+        if (e.path().filename().string().rfind(prefix, 0) == 0) files.push_back(e.path());
     std::sort(files.begin(), files.end());
     return files;
 }
@@ -95,7 +47,7 @@ std::vector<solver::io::Snapshot> checkOutputs(const fs::path& out) {
     CHECK_FALSE(fs::exists(out / "simulate.partial"));
     for (const char* f : {"particles.xdmf", "probes.csv", "checkpoint.h5", "summary.json", "walls.xdmf", "walls.h5"})
         CHECK(fs::exists(dir / f));
-    const auto files = snapshotFiles(dir);
+    const auto files = snapshotFiles(dir, "particles_");
     REQUIRE(files.size() >= 2);
     // The XDMF lists every snapshot file, in order, with its time.
     const std::string xml = readText(dir / "particles.xdmf");
@@ -171,7 +123,7 @@ TEST_CASE("simulate: 2D dam break; stopped and Ctrl-C'd runs resume to the unint
         for (const auto& x : s.particles.x) inside &= x.x() > 0 && x.x() < 0.9144 && x.z() > 0 && x.y() == 0;
     CHECK(inside);
     const std::string probes = readText(dir / "whole/simulate/probes.csv");
-    CHECK(probes.find("tank.floor_fz_N") != std::string::npos);
+    CHECK(probes.find("tank.floor_slurry_fz_N") != std::string::npos);
 
     // Stopped at t = 0.012 (as on Ctrl-C), then resumed.
     auto stoppedArgs = tiny;
@@ -390,4 +342,104 @@ TEST_CASE("simulate: the dam-break surge flows around a 2D cylinder, not into it
     CHECK(bad.exitCode == 2);
     CHECK(bad.log.find("fluid[0] overlaps rigid[1] 'cyl' (cylinder)") != std::string::npos);
     CHECK_FALSE(fs::exists(dir / "bad"));
+}
+
+TEST_CASE("simulate: grains settling in a water tank; grain outputs; stopped run resumes byte for byte", "[simulate][grains]") {
+    test::ScratchDir dir("sim-grains");
+    const fs::path file = caseFile("grains_tank3d");
+    const std::vector<std::string> tiny = {"--set", "simulate.end_time=0.03"};
+    const Run whole = simulate(file, dir / "whole", tiny);
+    INFO(whole.log);
+    REQUIRE(whole.exitCode == 0);
+    const auto snaps = checkOutputs(dir / "whole");
+    const fs::path out = dir / "whole/simulate";
+    // The grain series: one file per particle snapshot, same times, indexed by grains.xdmf.
+    const auto grainFiles = snapshotFiles(out, "grains_");
+    REQUIRE(grainFiles.size() == snaps.size());
+    const std::string xml = readText(out / "grains.xdmf");
+    CHECK(xml.find("snapshots/grains_000000.h5:/angular_velocity") != std::string::npos);
+    std::vector<solver::io::GrainSnapshot> g;
+    for (const auto& f : grainFiles) g.push_back(solver::io::readGrainSnapshot(f));
+    const std::size_t n = g.front().grains.size();
+    REQUIRE(n > 20);
+    double zMean0 = 0, zMean1 = 0, wMax = 0;
+    bool inside = true, sameSet = true;
+    for (std::size_t k = 0; k < g.size(); ++k) {
+        CHECK(g[k].time == snaps[k].time);
+        CHECK(g[k].step == snaps[k].step);
+        CHECK(g[k].materialNames == std::vector<std::string>{"gravel"});
+        sameSet &= g[k].grains.id == g.front().grains.id && g[k].grains.m == g.front().grains.m;
+        for (std::size_t i = 0; i < g[k].grains.size(); ++i) {
+            const auto& x = g[k].grains.x[i];
+            const double r = g[k].grains.radius[i];
+            inside &= x.x() > r * 0.9 && x.x() < 0.04 - r * 0.9 && x.y() > r * 0.9 && x.y() < 0.04 - r * 0.9 &&
+                      x.z() > r * 0.9;
+        }
+    }
+    for (std::size_t i = 0; i < n; ++i) {
+        zMean0 += g.front().grains.x[i].z() / double(n);
+        zMean1 += g.back().grains.x[i].z() / double(n);
+        wMax = std::max(wMax, g.back().grains.w[i].norm());
+    }
+    CHECK(sameSet);
+    CHECK(inside);  // no grain through a wall (overlap well below 10% of a radius)
+    // Heavier than water: the block sinks, but slower than in free fall (drag and buoyancy act).
+    const double t = g.back().time, freeFall = 0.5 * 9.81 * t * t;
+    INFO("mean grain drop " << zMean0 - zMean1 << " m in " << t << " s; free fall " << freeFall << " m");
+    CHECK(zMean0 - zMean1 > 0.0);
+    CHECK(zMean0 - zMean1 < freeFall);
+    const std::string probes = readText(out / "probes.csv");
+    for (const char* col : {"kinetic_energy_slurry_J", "kinetic_energy_debris_J", "tank.floor_debris_fz_N",
+                            "tank.floor_slurry_fz_N"})
+        CHECK(probes.find(col) != std::string::npos);
+
+    // Stopped (as on Ctrl-C) and resumed: every output file equals the uninterrupted run's,
+    // grain snapshots and checkpoint (grains, springs, Verlet lists) included.
+    auto stoppedArgs = tiny;
+    stoppedArgs.insert(stoppedArgs.end(), {"--stop-at", "0.013"});
+    const Run stopped = simulate(file, dir / "stopped", stoppedArgs);
+    INFO(stopped.log);
+    REQUIRE(stopped.exitCode == 130);
+    auto resumeArgs = tiny;
+    resumeArgs.push_back("--resume");
+    const Run resumed = simulate(file, dir / "stopped", resumeArgs);
+    INFO(resumed.log);
+    REQUIRE(resumed.exitCode == 0);
+    checkIdentical(dir / "whole", dir / "stopped");
+    CHECK(sameBytes(dir / "whole/simulate/grains.xdmf", dir / "stopped/simulate/grains.xdmf"));
+
+    // build-terrain accepts a generic case with grains (the rigid walls become rigid.msh).
+    const Run built = finish(start({"build-terrain", "--case", file.string(), "--out", (dir / "bt").string()},
+                                   dir / "bt.log"), dir / "bt.log");
+    INFO(built.log);
+    CHECK(built.exitCode == 0);
+}
+
+TEST_CASE("simulate: bad grain input is rejected before the run, naming the key", "[simulate][grains]") {
+    test::ScratchDir dir("sim-grains-bad");
+    const fs::path file = caseFile("grains_tank3d");
+    struct Bad {
+        std::vector<std::string> set;
+        std::vector<std::string> expect;
+    };
+    const std::vector<Bad> cases = {
+        {{"grains[0].material=sand"}, {"grains[0].material", "sand", "gravel"}},
+        {{"grains[0].packing=lattice", "grains[0].porosity=0.3"}, {"grains[0]", "porosity", "lattice"}},
+        {{"grains[0].radius=0.002"}, {"grains[0]", "exactly one size distribution"}},
+        {{"simulate.dimension=2"}, {"simulate.dimension", "grains[0]", "3D"}},
+        {{"grains[0].min=[-0.01, 0.002, 0.016]"}, {"grains[0]", "tank", "overlaps"}},
+        {{"coupling.sphericity=1.5"}, {"coupling.sphericity", "1.5"}},
+        {{"grain_material[0].bulk_modulus=1e9"}, {"grain_material[0].bulk_modulus", "not both"}},
+    };
+    int k = 0;
+    for (const auto& c : cases) {
+        std::vector<std::string> extra;
+        for (const auto& s : c.set) extra.insert(extra.end(), {"--set", s});
+        const fs::path out = dir / fmt::format("bad{}", k++);
+        const Run r = simulate(file, out, extra);
+        INFO(r.log);
+        CHECK(r.exitCode == 2);
+        for (const auto& e : c.expect) CHECK(r.log.find(e) != std::string::npos);
+        CHECK_FALSE(fs::exists(out / "simulate"));
+    }
 }
