@@ -67,6 +67,9 @@ std::vector<ParamSpec> simulateParameters() {
          .doc = "Soft-constraint scale: contact stiffness at least SOFSCL m / dt^2."},
         {.key = "simulate.contact.friction", .type = T::Number, .defaultValue = c.contact.friction, .min = 0,
          .max = 2, .doc = "Coulomb friction coefficient between particles and walls."},
+        {.key = "simulate.contact.no_slip", .type = T::Boolean, .defaultValue = c.contact.no_slip,
+         .doc = "No-slip walls for the fluid: mirror images carry 2 v_wall - v in the viscous terms (Adami et al. "
+                "2012); false: free slip."},
         {.key = "simulate.contact.damping_ratio", .type = T::Number, .defaultValue = c.contact.damping_ratio,
          .min = 0, .max = 1, .doc = "Contact damping as a fraction of critical."},
 
@@ -115,10 +118,12 @@ std::vector<ParamSpec> simulateParameters() {
         // [[rigid]]: walls and obstacles.
         {.key = "rigid[].name", .type = T::String, .required = true,
          .doc = "Part name in probes.csv (open tanks: `NAME.floor`, `NAME.x-`, `NAME.x+`, `NAME.y-`, `NAME.y+`)."},
-        {.key = "rigid[].type", .type = T::Choice, .choices = {"open_tank", "box", "cylinder", "mesh"},
+        {.key = "rigid[].type", .type = T::Choice, .choices = {"open_tank", "box", "cylinder", "drum", "mesh"},
          .required = true,
          .doc = "open_tank: box walls open at the top, fluid inside; box: closed block, fluid outside; "
-                "cylinder: closed cylinder, fluid outside; mesh: a physical group of a .msh file."},
+                "cylinder: closed cylinder, fluid outside; drum: closed cylinder, fluid and grains inside (blocks are "
+                "clipped to its inside, L0/2 and a grain radius clear of its wall); mesh: a physical group of a .msh "
+                "file."},
         {.key = "rigid[].min", .type = T::NumberList, .unit = "m", .defaultText = "(open_tank, box: required)",
          .listSize = 3, .doc = "Lower corner of an open_tank or box (2D: y ignored)."},
         {.key = "rigid[].max", .type = T::NumberList, .unit = "m", .defaultText = "(open_tank, box: required)",
@@ -129,6 +134,11 @@ std::vector<ParamSpec> simulateParameters() {
          .max = inf, .minExclusive = true, .doc = "Cylinder radius."},
         {.key = "rigid[].height", .type = T::Number, .unit = "m", .defaultText = "(cylinder: required)", .min = 0,
          .max = inf, .minExclusive = true, .doc = "Cylinder length along its axis."},
+        {.key = "rigid[].angular_velocity", .type = T::NumberList, .unit = "rad/s",
+         .defaultValue = std::vector<double>{0.0, 0.0, 0.0}, .listSize = 3,
+         .doc = "cylinder, drum: spin about the part's own axis (a vector along it; e.g. 102 rpm = 10.68 rad/s). The "
+                "surface keeps its shape as it turns, so only the contacts see the wall velocity omega x r "
+                "(VALIDATION.md V6)."},
         {.key = "rigid[].axis", .type = T::Choice, .defaultValue = std::string("z"), .choices = {"x", "y", "z"},
          .doc = "Cylinder axis (2D runs: y)."},
         {.key = "rigid[].file", .type = T::Path, .defaultText = "(mesh: required)",

@@ -56,6 +56,7 @@ solver::SolverConfig readConfig(const CaseFile& cf, double particleSpacing) {
     c.contact.sofscl = cf.number("simulate.contact.sofscl");
     c.contact.friction = cf.number("simulate.contact.friction");
     c.contact.damping_ratio = cf.number("simulate.contact.damping_ratio");
+    c.contact.no_slip = cf.boolean("simulate.contact.no_slip");
     c.validate(cf.file().string() + ": simulate");
     return c;
 }
@@ -181,7 +182,7 @@ std::vector<RigidPart> readRigids(const CaseFile& cf, const solver::SolverConfig
                            (dim == 2 || (x.y() > lo.y() && x.y() < hi.y()));
                 };
             }
-        } else if (r.type == "cylinder") {
+        } else if (r.type == "cylinder" || r.type == "drum") {
             for (const char* k : {".center", ".radius", ".height"}) requireKey(cf, r.key + k, why);
             const char axis = cf.string(r.key + ".axis")[0];
             if (dim == 2 && axis != 'y')
@@ -194,18 +195,36 @@ std::vector<RigidPart> readRigids(const CaseFile& cf, const solver::SolverConfig
             const int segments = std::max(12, int(std::ceil(2 * 3.141592653589793 * radius / L0)));
             r.surface = closedCylinder(base, axis, radius, height, segments, dim, r.name);
             const int k = axis == 'x' ? 0 : axis == 'y' ? 1 : 2;
-            r.forbidden = [base, radius, height, k, dim](const Vec3& x) {
+            const bool drum = r.type == "drum";
+            if (drum)  // the inside is the particles' side: turn the normals inwards
+                for (auto& t : r.surface.triangles) std::swap(t[1], t[2]);
+            r.forbidden = [base, radius, height, k, dim, drum](const Vec3& x) {
                 Vec3 d = x - base;
                 const double along = d[k];
                 d[k] = 0.0;
-                return d.norm() < radius && (dim == 2 || (along > 0 && along < height));
+                const bool inside = d.norm() < radius && (dim == 2 || (along > 0 && along < height));
+                return drum ? !inside : inside;
             };
+            r.clipsBlocks = drum;
+            const Vec3 omega = vec(cf, r.key + ".angular_velocity");
+            if (omega.squaredNorm() > 0.0) {
+                if (std::abs(omega.dot(Vec3::Unit(k))) < omega.norm() * (1 - 1e-12))
+                    bad(cf, r.key + ".angular_velocity", text(omega),
+                        fmt::format("must lie along the part's axis ({}): only a spin about its own axis leaves the "
+                                    "surface in place",
+                                    axis));
+                r.surface.spinCenter = base;
+                r.surface.spinOmega = omega;
+            }
         } else {  // mesh
             requireKey(cf, r.key + ".file", why);
             requireKey(cf, r.key + ".group", why);
             r.surface = meshGroup(cf.path(r.key + ".file"), cf.string(r.key + ".group"), r.name,
                                   cf.where(r.key + ".file"));
         }
+        if (!r.clipsBlocks && r.type != "cylinder" && vec(cf, r.key + ".angular_velocity").squaredNorm() > 0.0)
+            bad(cf, r.key + ".angular_velocity", text(vec(cf, r.key + ".angular_velocity")),
+                fmt::format("only a cylinder or drum can spin (this part is a {})", r.type));
         out.push_back(std::move(r));
     }
     return out;
@@ -305,14 +324,44 @@ std::string SimulationCase::fingerprint() const {
                                 c.dim, c.particle_spacing, c.h_over_L0, int(c.kernel), c.gravity.x(), c.gravity.y(),
                                 c.gravity.z(), c.cfl, c.dt_max, c.av_alpha, c.av_beta, c.delta_sph, c.reorder_interval,
                                 c.contact.penalty_alpha, c.contact.sofscl, c.contact.friction, c.contact.damping_ratio);
+    if (c.contact.no_slip) f += " no_slip";
     for (const auto& m : materials)
         f += fmt::format(" material={}:{}:{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},"
                          "{:.17g},{:.17g}",
                          m.name, int(m.model), m.rho0, m.c0, m.gamma, m.p_cut, m.mu, m.tau_y, m.papanastasiou_m,
                          m.mu_max, m.shear_modulus, m.yield_stress, m.hardening_modulus);
-    for (const auto& r : rigids) f += fmt::format(" rigid={}:{}:{}", r.name, r.type, r.surface.triangles.size());
+    for (const auto& r : rigids) {
+        f += fmt::format(" rigid={}:{}:{}", r.name, r.type, r.surface.triangles.size());
+        if (r.surface.spinning())
+            f += fmt::format(":spin={:.17g},{:.17g},{:.17g}", r.surface.spinOmega.x(), r.surface.spinOmega.y(),
+                             r.surface.spinOmega.z());
+    }
     return f + grains.fingerprint();
 }
+
+namespace {
+// The drums of a case, binned once: keeps(x, c) is false when x lies outside a drum or
+// within c (<= reach) of its wall.
+class DrumClip {
+public:
+    DrumClip(const SimulationCase& sc, double reach) {
+        for (const auto& r : sc.rigids)
+            if (r.clipsBlocks) drums_.push_back({&r, solver::RigidSurface(r.surface, reach, r.key)});
+    }
+    bool keeps(const Vec3& x, double clearance) const {
+        for (const auto& [r, surface] : drums_) {
+            if (r->forbidden(x)) return false;
+            bool near = false;
+            surface.forEachPartHit(x, clearance, [&](const solver::SurfaceHit& h) { near = near || h.distance < clearance; });
+            if (near) return false;
+        }
+        return true;
+    }
+
+private:
+    std::vector<std::pair<const RigidPart*, solver::RigidSurface>> drums_;
+};
+}  // namespace
 
 solver::Solver buildSolver(const SimulationCase& sc, bool fillParticles) {
     solver::Solver s(sc.config, sc.materials);
@@ -323,11 +372,15 @@ solver::Solver buildSolver(const SimulationCase& sc, bool fillParticles) {
     const double L0 = sc.config.particle_spacing, gNorm = sc.config.gravity.norm();
     const Vec3 up = gNorm > 0 ? Vec3(-sc.config.gravity / gNorm) : Vec3::UnitZ();
     std::vector<std::size_t> blockStart;
+    const DrumClip drums(sc, L0);
     for (const auto& b : sc.fluids) {
         blockStart.push_back(P.size());
         const auto& mat = sc.materials[b.material];
         const std::size_t first = P.size();
-        solver::fillBox(P, b.lo, b.hi, L0, sc.config.dim, b.material, mat);
+        solver::Particles fill;
+        solver::fillBox(fill, b.lo, b.hi, L0, sc.config.dim, b.material, mat);
+        for (std::size_t i = 0; i < fill.size(); ++i)  // drums take only what lies inside them
+            if (drums.keeps(fill.x[i], 0.5 * L0)) P.add(fill.x[i], fill.v[i], fill.m[i], fill.rho[i], fill.material[i]);
         double top = -std::numeric_limits<double>::infinity();
         for (std::size_t i = first; i < P.size(); ++i) top = std::max(top, P.x[i].dot(up) + 0.5 * L0);
         for (std::size_t i = first; i < P.size(); ++i) {
@@ -382,9 +435,16 @@ std::unique_ptr<solver::CoupledSolver> buildCoupledSolver(const SimulationCase& 
     if (fillParticles && !gc.empty()) {
         dem::Grains& G = stepper.grains();
         std::vector<std::size_t> start;
+        double rMax = 0.0;
+        for (const auto& g : gc.blocks) rMax = std::max(rMax, g.block.sizes.largest());
+        const DrumClip drums(sc, 2.0 * rMax);
         for (const auto& g : gc.blocks) {
             start.push_back(G.size());
-            dem::fillPacked(G, g.block, fmt::format("{}: {}", sc.file, g.key));
+            dem::Grains fill;
+            dem::fillPacked(fill, g.block, fmt::format("{}: {}", sc.file, g.key));
+            for (std::size_t i = 0; i < fill.size(); ++i)  // drums take only what lies inside them
+                if (drums.keeps(fill.x[i], fill.radius[i]))
+                    G.add(fill.x[i], fill.v[i], fill.radius[i], g.block.density, fill.material[i]);
         }
         start.push_back(G.size());
         for (const auto& r : sc.rigids) {  // every grain in front of every wall, none deep inside

@@ -33,6 +33,7 @@ struct RigidPart {
     // Where particles must not start, beyond the L0/2 clearance near the surface (deep
     // inside a closed box or cylinder, outside an open tank); empty for meshes.
     std::function<bool(const solver::Vec3&)> forbidden;
+    bool clipsBlocks = false;  // a drum: fluid and grain blocks keep only what lies inside it
 };
 
 // Particles seeded by a terrain case (the source zone's slurry), local coordinates.

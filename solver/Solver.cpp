@@ -67,6 +67,9 @@ void Solver::prepare() {
     wallHitCount_.resize(n);
     wallHits_.resize(n * maxWallHits);
     wallForce_.resize(n * maxWallHits);
+    anySpin_ = false;
+    for (const auto& w : walls_) anySpin_ = anySpin_ || w.mesh().spinning();
+    if (anySpin_) wallVelocity_.assign(n * maxWallHits, Vec3::Zero());
     imageCount_.resize(n);
     imageMask_.resize(n * maxImages);
     state_.partForces.resize(partNames_.size(), Vec3::Zero());
@@ -233,6 +236,10 @@ void Solver::findWallHits() {
             });
         }
         wallHitCount_[i] = std::uint8_t(count);
+        if (anySpin_)
+            for (int k = 0; k < count; ++k)
+                wallVelocity_[i * maxWallHits + k] =
+                    walls_[mine[k].wall].mesh().velocityAt(P.x[i] - mine[k].hit.distance * mine[k].hit.normal);
         // Image sets: every single plane, and combinations of mutually orthogonal planes.
         int images = 0;
         for (unsigned mask = 1; mask < (1u << count); ++mask) {
@@ -294,7 +301,9 @@ void Solver::updateKinematics(double dt) {
             forEachMirrorImage(i, planes, [&](std::uint32_t j, unsigned mask, const Vec3&, const Vec3&, double,
                                               const Vec3& gW) {
                 const Vec3 vij = vi - mirror_wall::reflect(P.v[j], planes, mask);
-                L -= velocity_gradient::pair(P.m[j], P.rho[j], noSlip ? Vec3(vi + P.v[j]) : vij, gW);
+                // No-slip image velocity 2 v_wall - v_j (Adami et al. 2012, eq. 22).
+                L -= velocity_gradient::pair(P.m[j], P.rho[j],
+                                             noSlip ? Vec3(vi + P.v[j] - 2.0 * imageWallVelocity(i, mask)) : vij, gW);
                 drho += continuity::pair(P.m[j], vij, gW);
             });
         }
@@ -346,7 +355,8 @@ void Solver::computeRates() {
                 const MaterialParams& mj = materials_[P.material[j]];
                 const double pj = std::max(P.p[j] + P.rho[j] * g.dot(shift), mj.p_cut);
                 const double cj = soundSpeed_[j], rhoj = P.rho[j] + (pj - P.p[j]) / (cj * cj);
-                const Vec3 vij = noSlip ? Vec3(vi + P.v[j]) : Vec3(vi - mirror_wall::reflect(P.v[j], planes, mask));
+                const Vec3 vij = noSlip ? Vec3(vi + P.v[j] - 2.0 * imageWallVelocity(i, mask))
+                                        : Vec3(vi - mirror_wall::reflect(P.v[j], planes, mask));
                 const double pi = artificial_viscosity::pi(vij, xi, ri2, h, ci, cj, rhoi, rhoj, alpha, beta);
                 const Vec3 a = momentum::pair(P.m[j], pri, pj / (rhoj * rhoj), sri,
                                               mirror_wall::reflect(sOverRho2_[j], planes, mask), pi, gW);
@@ -374,10 +384,11 @@ void Solver::contactWalls(double dt) {
 #pragma omp parallel for schedule(static) if (n >= parallelMinParticles)
     for (std::int64_t i = 0; i < n; ++i) {
         const MaterialParams& mat = materials_[P.material[i]];
-        const surface_contact::Slave slave{P.x[i], P.v[i], P.m[i], rc, mat.bulkModulus()};
+        surface_contact::Slave slave{P.x[i], P.v[i], P.m[i], rc, mat.bulkModulus()};
         Vec3 f = Vec3::Zero();
         for (int k = 0; k < wallHitCount_[i]; ++k) {
             const std::size_t slot = std::size_t(i) * maxWallHits + k;
+            if (anySpin_) slave.v = P.v[i] - wallVelocity_[slot];  // relative to a spinning wall
             // The slot held the mirror images' force (computeRates); it now holds the
             // hit's whole force, summed into the parts below.
             const auto& [hit, w] = wallHits_[slot];

@@ -125,6 +125,14 @@ private:
     }
     void findWallHits();  // nearest wall parts within 2h of each particle, kept for the step
     int wallPlanes(std::size_t i, mirror_wall::Plane* planes) const;  // from the hits of i
+    // Velocity of the wall behind the mirror image `mask` of i's neighbours (its first
+    // plane's hit): zero unless a wall spins (TriangleSurface::spinOmega, VALIDATION.md V6).
+    Vec3 imageWallVelocity(std::size_t i, unsigned mask) const {
+        if (!anySpin_) return Vec3::Zero();
+        int k = 0;
+        while (!((mask >> k) & 1u)) ++k;
+        return wallVelocity_[i * maxWallHits + k];
+    }
     void updateKinematics(double dt);  // velocity gradient -> stress; density rate -> rho
     void updatePressure();
     void computeRates();  // momentum (pressure, stress, artificial viscosity) + gravity
@@ -160,6 +168,8 @@ private:
     static constexpr int maxWallHits = 4;  // floor + two side walls + one structure
     std::vector<WallHit> wallHits_;        // maxWallHits slots per particle
     std::vector<std::uint8_t> wallHitCount_;
+    bool anySpin_ = false;          // a wall spins: wallVelocity_ is filled
+    std::vector<Vec3> wallVelocity_;  // m/s, per hit slot: the wall's velocity at the hit
     std::vector<Vec3> wallForce_;  // N, per hit slot: mirror-image force (computeRates), then + penalty (contactWalls)
     static constexpr int maxImages = (1 << maxWallHits) - 1;
     std::vector<std::uint8_t> imageMask_, imageCount_;  // per particle: plane sets to mirror across

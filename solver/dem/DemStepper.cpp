@@ -297,8 +297,10 @@ bool DemStepper::contactPass(double h) {
                 c.rEff = ri;
                 c.iEff = G.inertia[i];
                 c.zetaR = zw;
-                const ContactKinematics k{-hit.normal, overlap, ri, 0.0, {G.v[i], G.w[i], Vec3::Zero()},
-                                          {vNow_[i], wNow_[i], Vec3::Zero()}};
+                // A spinning wall (TriangleSurface::spinOmega) moves at the contact point.
+                const Vec3 vw = walls_[w].mesh().velocityAt(G.x[i] - hit.distance * hit.normal);
+                const ContactKinematics k{-hit.normal, overlap, ri, 0.0, {G.v[i] - vw, G.w[i], Vec3::Zero()},
+                                          {vNow_[i] - vw, wNow_[i], Vec3::Zero()}};
                 const ContactResult res = evaluateContact(k, c, history_.previous(i, wallKey(part)), h);
                 rowOk = history_.record(i, wallKey(part), res.springs) && rowOk;
                 f += res.force;

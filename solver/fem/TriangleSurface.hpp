@@ -16,6 +16,14 @@ struct TriangleSurface {
     std::vector<std::array<int, 3>> triangles;  // node indices
     std::vector<int> part;                      // part index per triangle, into partNames
     std::vector<std::string> partNames;         // e.g. "terrain", "dam"
+    // Spin: a surface of revolution turning about its own axis (a rotating drum and its end
+    // discs, VALIDATION.md V6) keeps its shape, so the mesh stays put and only the contacts
+    // see the wall velocity spinOmega x (x - spinCenter). Zero: a fixed wall. Any other
+    // surface given a spin would move without its mesh following.
+    Vec3 spinCenter = Vec3::Zero();  // m, a point on the axis
+    Vec3 spinOmega = Vec3::Zero();   // rad/s, along the axis
+    Vec3 velocityAt(const Vec3& x) const { return spinOmega.cross(x - spinCenter); }
+    bool spinning() const { return spinOmega.squaredNorm() > 0.0; }
 
     // Throws sabo::InputError naming `where`, the triangle and the bad index or shape.
     void validate(const std::string& where) const;

@@ -214,7 +214,7 @@ TEST_CASE("simulate: hydrostatic column and 3D dam break with obstacle (tiny)", 
         CHECK(snaps.front().dim == 3);
         const std::string probes = readText(dir / "obstacle/simulate/probes.csv");
         CHECK(probes.find("block_slurry_fx_N") != std::string::npos);
-        CHECK(probes.find("tank.y+_fy_N") != std::string::npos);
+        CHECK(probes.find("tank.y+_slurry_fy_N") != std::string::npos);
         bool clear = true;  // inside the tank, outside the block
         for (const auto& s : snaps)
             for (const auto& x : s.particles.x) {
@@ -248,7 +248,7 @@ TEST_CASE("simulate: a build-terrain mesh group as a rigid part", "[simulate]") 
     INFO(ok.log);
     REQUIRE(ok.exitCode == 0);
     checkOutputs(dir / "ok");
-    CHECK(readText(dir / "ok/simulate/probes.csv").find("ramp_fz_N") != std::string::npos);
+    CHECK(readText(dir / "ok/simulate/probes.csv").find("ramp_slurry_fz_N") != std::string::npos);
 
     const Run noGroup = simulate(withRamp("parts.msh", "dam"), dir / "nogroup", tiny);
     CHECK(noGroup.exitCode == 2);

@@ -5,6 +5,10 @@
 // concentration downstream of the gate every 0.01 s, and the water front against Martin &
 // Moyce's (1952) dry-bed surge of the same column (a = 0.05 m, height 2a; VALIDATION.md V2):
 // the only digitised reference we hold -- VALIDATION.md gives no V5 curves.
+// Known (see the report of issue 4): with buoyancy on, the surge outruns both the data and
+// Ritter's bound, because the fluid also fills the grains' volume and takes the buoyancy's
+// reaction (PHYSICS.md 4 has no porosity in the SPH equations); with coupling.buoyancy =
+// false the water front follows the uncoupled one.
 // With SABO_VALIDATION_OUT=DIR the table goes to DIR/v5_two_phase.csv
 // (scripts/v5-two-phase-figure plots it).
 #include <catch2/catch.hpp>
@@ -71,7 +75,7 @@ TEST_CASE("V5: two-phase dam break -- water and grain fronts, grain concentratio
     double rms = 0, grainMass0 = -1;
     int compared = 0;
     bool grainsBehind = true, grainsInside = true, massKept = true;
-    double grainFrontEnd = 0;
+    double grainFrontEnd = 0, lastTime = 0, lastWater = 0, fastest = 0;
     for (int k = 0;; ++k) {
         const fs::path pf = out / fmt::format("particles_{:06d}.h5", k), gf = out / fmt::format("grains_{:06d}.h5", k);
         if (!fs::exists(pf)) break;
@@ -95,6 +99,8 @@ TEST_CASE("V5: two-phase dam break -- water and grain fronts, grain concentratio
         massKept &= std::abs(mass - grainMass0) < 1e-12 * grainMass0;
         grainsBehind &= grain <= water + 2 * L0;
         grainFrontEnd = grain;
+        if (s.time > 0 && water < 0.4 - L0) fastest = std::max(fastest, (water - lastWater) / (s.time - lastTime));
+        lastTime = s.time, lastWater = water;
         const double C = solidVolume + fluidVolume > 0 ? solidVolume / (solidVolume + fluidVolume) : 0.0;
         const double T = s.time * timeScale;
         const bool inRange = T >= mm.T.front() && T <= mm.T.back();
@@ -110,7 +116,9 @@ TEST_CASE("V5: two-phase dam break -- water and grain fronts, grain concentratio
     std::cout << "V5 two-phase dam break (L0 5 mm, c0 15 m/s, 0-0.2 s):\n" << table.str()
               << fmt::format("V5: water front vs Martin & Moyce dry-bed surge (same column): RMS relative difference "
                              "{:.1f}% over {} times\n",
-                             100 * rms, compared);
+                             100 * rms, compared)
+              << fmt::format("V5: fastest water front {:.2f} m/s against Ritter's bound 2 sqrt(g h0) = {:.2f} m/s\n",
+                             fastest, 2.0 * std::sqrt(9.81 * 0.1));
     if (const char* keep = std::getenv("SABO_VALIDATION_OUT")) {
         fs::create_directories(keep);
         std::ofstream(fs::path(keep) / "v5_two_phase.csv") << table.str();
