@@ -213,6 +213,13 @@ Fixture& fixture() {
     return f;
 }
 
+std::string readText(const fs::path& p) {
+    std::ifstream in(p);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    return ss.str();
+}
+
 nlohmann::json readJson(const fs::path& p) {
     std::ifstream in(p);
     return nlohmann::json::parse(in);
@@ -342,13 +349,11 @@ TEST_CASE("analyse reports the known deposit, mass balance, erosion, front and f
     CHECK(debris["peak_N"]["time_s"].get<double>() == 2.0);
 
     // Report and figures.
-    std::ifstream rep(a / "report.md");
-    std::stringstream text;
-    text << rep.rdbuf();
-    CHECK_THAT(text.str(), Catch::Contains("Takahashi") && Catch::Contains("no_dam") &&
+    const std::string report = readText(a / "report.md");
+    CHECK_THAT(report, Catch::Contains("Takahashi") && Catch::Contains("no_dam") &&
                                Catch::Contains("Figures against the field observations"));
     // building_1 took no force in the base run, but the field says the flow reached it.
-    CHECK_THAT(text.str(), Catch::Contains("force on building_1 (kN): not reached | 0.0 | reached | **differs**"));
+    CHECK_THAT(report, Catch::Contains("force on building_1 (kN): not reached | 0.0 | reached | **differs**"));
     CHECK(fs::is_regular_file(a / "figures" / "deposit_map.png"));
     if (s["outputs"]["figures_problem"] == "")
         for (const char* png : {"zone_volumes", "erosion", "front", "forces", "energy", "scenarios"})
@@ -394,4 +399,18 @@ TEST_CASE("analyse rejects bad input with the file, what and what is expected", 
         CHECK(r.exitCode == 2);
         CHECK_THAT(r.output, Catch::Contains("deposit_zones has 2 names but deposit_volumes_m3 1"));
     }
+}
+
+TEST_CASE("analyse without gnuplot says so in the report and writes everything else", "[analyse]") {
+    Fixture& f = fixture();
+    const std::string cmd = "env PATH=/nonexistent " + pipelineExe().string() + " analyse --case " +
+                            f.caseFile.string() + " --out " + f.out.string() + " > " + (f.dir / "nognuplot.log").string() +
+                            " 2>&1";
+    REQUIRE(std::system(cmd.c_str()) == 0);
+    const auto s = readJson(f.out / "analyse" / "summary.json");
+    CHECK_THAT(s["outputs"]["figures_problem"].get<std::string>(), Catch::Contains("gnuplot is not installed"));
+    CHECK(s["outputs"]["figures"]["front"] == "");
+    CHECK(fs::is_regular_file(f.out / "analyse" / "figures" / "deposit_map.png"));
+    CHECK(fs::is_regular_file(f.out / "analyse" / "deposit_depth.tif"));
+    CHECK_THAT(readText(f.out / "analyse" / "report.md"), Catch::Contains("**Curves missing:** gnuplot is not installed"));
 }
