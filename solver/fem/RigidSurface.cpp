@@ -35,6 +35,15 @@ RigidSurface::RigidSurface(TriangleSurface surface, double queryRadius, const st
         hi = hi.cwiseMax(a).cwiseMax(b).cwiseMax(c);
     }
     if (nt == 0) lo = hi = Vec3::Zero();
+    bound_.resize(nt);
+    for (std::size_t t = 0; t < nt; ++t) {
+        const auto& tri = mesh_.triangles[t];
+        const Vec3 &a = mesh_.nodes[tri[0]], &b = mesh_.nodes[tri[1]], &c = mesh_.nodes[tri[2]];
+        const Vec3 centre = (a + b + c) / 3.0;
+        const double reach = std::max({(a - centre).norm(), (b - centre).norm(), (c - centre).norm()});
+        bound_[t] = {faceNormal_[t], faceNormal_[t].dot(a), centre,
+                     std::nextafter(static_cast<float>(reach), std::numeric_limits<float>::infinity()), mesh_.part[t]};
+    }
     buildPseudoNormals();
     lo.array() -= queryRadius;
     hi.array() += queryRadius;

@@ -40,10 +40,19 @@ public:
         const std::int64_t bin = binOf(p);
         if (bin < 0) return;
         for (std::uint32_t k = binStart_[bin]; k < binStart_[bin + 1]; ++k) {
-            SurfaceHit h;
-            if (!hitTriangle(p, static_cast<int>(binTris_[k]), radius, h)) continue;
+            // A lower bound on the distance (to the triangle's plane, and to its bounding
+            // sphere) skips the exact closest point for triangles that are out of reach or
+            // farther than the part's best so far: most of the bin on a terrain. The margin
+            // keeps round-off from skipping a tie, so the result equals the brute force.
+            const int t = static_cast<int>(binTris_[k]);
+            const Bound& b = bound_[t];
+            const double lower = std::max(std::abs(b.normal.dot(p) - b.offset), (p - b.centre).norm() - b.reach);
+            if (!(lower < radius * (1.0 + 1e-9) + 1e-12)) continue;
             int slot = 0;
-            while (slot < count && best[slot].part != h.part) ++slot;
+            while (slot < count && best[slot].part != b.part) ++slot;
+            if (slot < count && lower > std::abs(best[slot].distance) * (1.0 + 1e-9) + 1e-12) continue;
+            SurfaceHit h;
+            if (!hitTriangle(p, t, radius, h)) continue;
             if (slot == count) {
                 if (count == maxParts) continue;  // more parts within one radius than we track
                 best[count++] = h;
@@ -64,6 +73,14 @@ private:
     bool hitTriangle(const Vec3& p, int t, double radius, SurfaceHit& out) const;
 
     TriangleSurface mesh_;
+    struct Bound {          // what the query's cheap rejection reads, one cache line per triangle
+        Vec3 normal;        // unit face normal
+        double offset;      // normal . (a vertex): the plane is normal . x = offset
+        Vec3 centre;        // centroid
+        float reach;        // largest centroid-vertex distance, rounded up
+        std::int32_t part;
+    };
+    std::vector<Bound> bound_;
     std::vector<Vec3> faceNormal_;
     std::vector<Vec3> edgeNormal_;    // 3 per triangle (ab, bc, ca): sum of adjacent face normals
     std::vector<Vec3> vertexNormal_;  // per node: angle-weighted sum of incident face normals
