@@ -1,5 +1,6 @@
 #include "pipeline/analysis/SimulateRun.hpp"
 
+#include "solver/io/GrainSnapshot.hpp"
 #include "solver/io/Hdf5.hpp"
 #include "solver/io/Snapshot.hpp"
 #include "terrain/Error.hpp"
@@ -9,7 +10,6 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
-#include <numbers>
 #include <regex>
 
 namespace sabo::analysis {
@@ -50,26 +50,23 @@ std::vector<fs::path> series(const fs::path& snapshotDir, const std::string& pre
     return out;
 }
 
-Frame grainFrame(const h5::Group& g, Vec2 origin, const std::string& where) {
+// grains.h5 as seeded (TerrainSimulate.hpp writeGrains): position and radius, at rest,
+// no mass (the grains of a run before the coupling).
+Frame seededGrainFrame(const h5::Group& g, Vec2 origin, const std::string& where) {
     Frame f;
     const std::size_t n = g.shape("position").rows;
     std::vector<double> x(3 * n);
     g.read("position", x.data(), {n, 3});
     f.radius = g.read<double>("radius");
     if (f.radius.size() != n) throw InputError(where + ": radius and position differ in length");
-    std::vector<double> v(3 * n, 0.0);
-    if (g.exists("velocity")) g.read("velocity", v.data(), {n, 3});
-    if (g.exists("mass")) f.mass = g.read<double>("mass");
-    if (g.exists("id")) f.id = g.read<std::int64_t>("id");
-    if (f.id.empty())
-        for (std::size_t i = 0; i < n; ++i) f.id.push_back(static_cast<std::int64_t>(i));
     for (std::size_t i = 0; i < n; ++i) {
         f.plan.push_back({x[3 * i] + origin.x, x[3 * i + 1] + origin.y});
         f.z.push_back(x[3 * i + 2]);
-        f.speed.push_back(std::sqrt(v[3 * i] * v[3 * i] + v[3 * i + 1] * v[3 * i + 1] + v[3 * i + 2] * v[3 * i + 2]));
-        f.volume.push_back(4.0 / 3.0 * std::numbers::pi * std::pow(f.radius[i], 3));
+        f.volume.push_back(solver::dem::sphereVolume(f.radius[i]));
+        f.id.push_back(static_cast<std::int64_t>(i));
     }
-    if (f.mass.empty()) f.mass.assign(n, 0.0);  // grains.h5 as seeded carries no mass
+    f.speed.assign(n, 0.0);
+    f.mass.assign(n, 0.0);
     return f;
 }
 
@@ -94,20 +91,25 @@ Frame SimulateRun::particles(std::size_t index) const {
 
 Frame SimulateRun::grains(std::size_t index) const {
     if (grainsSimulated()) {
-        const auto file = grainSnapshots.at(index);
-        const h5::File h = h5::File::openReadOnly(file);
-        Frame f = grainFrame(h.root(), origin, file.string());
-        try {
-            f.time = h.root().doubleAttribute("time");
-        } catch (const h5::Error&) {  // the contract: same times as the particle snapshot of this index
-            f.time = solver::io::readSnapshot(particleSnapshots.at(index)).time;
+        const auto s = solver::io::readGrainSnapshot(grainSnapshots.at(index));
+        const auto& G = s.grains;
+        Frame f;
+        f.time = s.time;
+        for (std::size_t i = 0; i < G.size(); ++i) {
+            f.plan.push_back({G.x[i].x() + origin.x, G.x[i].y() + origin.y});
+            f.z.push_back(G.x[i].z());
+            f.speed.push_back(G.v[i].norm());
+            f.mass.push_back(G.m[i]);
+            f.volume.push_back(solver::dem::sphereVolume(G.radius[i]));
+            f.radius.push_back(G.radius[i]);
+            f.id.push_back(G.id[i]);
         }
         return f;
     }
     if (seededGrains.empty()) return {};
     if (index != 0) throw std::logic_error("SimulateRun::grains: the grains of this run were not simulated");
     const h5::File h = h5::File::openReadOnly(seededGrains);
-    return grainFrame(h.root(), origin, seededGrains.string());
+    return seededGrainFrame(h.root(), origin, seededGrains.string());
 }
 
 SimulateRun openSimulateRun(const fs::path& outDir, const std::string& scenario, const std::string& caseFile) {

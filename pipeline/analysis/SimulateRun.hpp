@@ -2,9 +2,8 @@
 // What `pipeline simulate` wrote into DIR/simulate[-SCENARIO]/, opened for analysis:
 // summary.json (local origin, parts), probes.csv, the particle snapshots
 // snapshots/particles_NNNNNN.h5 and, once the grains are coupled, the grain snapshots
-// snapshots/grains_NNNNNN.h5 (same indices and times; datasets position f64 n x 3,
-// velocity f32 n x 3, radius f64 n, mass f64 n, id i64 n among others). Runs before the
-// coupling only have grains.h5, the grains as seeded.
+// snapshots/grains_NNNNNN.h5 (same indices and times; solver/io/GrainSnapshot.hpp). Runs
+// before the coupling only have grains.h5, the grains as seeded.
 // Frames are returned in the terrain CRS (plan x_crs = x_local + origin), the frame of
 // the DEM and the zones.
 #include "pipeline/analysis/ProbeTable.hpp"

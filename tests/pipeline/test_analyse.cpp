@@ -6,7 +6,7 @@
 // second scenario whose front moves at a constant speed in the snapshots. The analysis must
 // return those numbers; bad inputs exit 2 naming what is wrong.
 #include "SyntheticCase.hpp"
-#include "solver/io/Hdf5.hpp"
+#include "solver/io/GrainSnapshot.hpp"
 #include "solver/io/Snapshot.hpp"
 #include "terrain/Raster.hpp"
 
@@ -22,7 +22,6 @@
 using namespace sabo;
 using namespace sabo::test;
 namespace fs = std::filesystem;
-namespace h5 = sabo::solver::io::hdf5;
 
 namespace {
 
@@ -53,30 +52,11 @@ void writeParticles(const fs::path& file, const Body& b, const std::vector<std::
     solver::io::writeSnapshot(file, p, t, static_cast<std::int64_t>(t * 100), 3, {"slurry"});
 }
 
-// Grain snapshot as the coupling's contract has it (snapshots/grains_NNNNNN.h5).
+// Grain snapshot as the coupled solver writes it (snapshots/grains_NNNNNN.h5).
 void writeGrains(const fs::path& file, const std::vector<std::array<double, 3>>& x, double t, Vec2 origin) {
-    const std::size_t n = x.size();
-    std::vector<double> pos, radius(n, kR), mass(n, 2650 * kGrainVolume);
-    std::vector<float> vel(3 * n, 0.0f);
-    std::vector<std::int64_t> id;
-    for (std::size_t k = 0; k < n; ++k) {
-        pos.insert(pos.end(), {x[k][0] - origin.x, x[k][1] - origin.y, x[k][2]});
-        id.push_back(static_cast<std::int64_t>(k));
-    }
-    const std::vector<std::int32_t> zeros(n, 0);
-    const h5::File f = h5::File::create(file);
-    f.root().write("position", pos.data(), {n, 3});
-    f.root().write("velocity", vel.data(), {n, 3});
-    f.root().write("angular_velocity", vel.data(), {n, 3});
-    f.root().write("radius", radius);
-    f.root().write("mass", mass);
-    f.root().write("contact_count", zeros);
-    f.root().write("material", zeros);
-    f.root().write("id", id);
-    f.root().setAttribute("time", t);
-    f.root().setAttribute("step", static_cast<std::int64_t>(t * 100));
-    f.root().setAttribute("dimension", std::int64_t{3});
-    f.root().setAttribute("materials", std::string("andesite"));
+    solver::dem::Grains g;
+    for (const auto& p : x) g.add({p[0] - origin.x, p[1] - origin.y, p[2]}, solver::Vec3::Zero(), kR, 2650, 0);
+    solver::io::writeGrainSnapshot(file, g, t, static_cast<std::int64_t>(t * 100), 3, {"andesite"});
 }
 
 void writeSummary(const fs::path& dir, Vec2 origin, const std::vector<std::string>& parts, const std::string& scenario) {
