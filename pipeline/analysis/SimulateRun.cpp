@@ -17,6 +17,16 @@ namespace sabo::analysis {
 namespace fs = std::filesystem;
 namespace h5 = solver::io::hdf5;
 
+void Frame::add(Vec2 p, double zz, double v, double m, double vol, double r, std::int64_t i) {
+    plan.push_back(p);
+    z.push_back(zz);
+    speed.push_back(v);
+    mass.push_back(m);
+    volume.push_back(vol);
+    radius.push_back(r);
+    id.push_back(i);
+}
+
 double Frame::totalMass() const {
     double m = 0;
     for (double x : mass) m += x;
@@ -53,20 +63,15 @@ std::vector<fs::path> series(const fs::path& snapshotDir, const std::string& pre
 // grains.h5 as seeded (TerrainSimulate.hpp writeGrains): position and radius, at rest,
 // no mass (the grains of a run before the coupling).
 Frame seededGrainFrame(const h5::Group& g, Vec2 origin, const std::string& where) {
-    Frame f;
     const std::size_t n = g.shape("position").rows;
     std::vector<double> x(3 * n);
     g.read("position", x.data(), {n, 3});
-    f.radius = g.read<double>("radius");
-    if (f.radius.size() != n) throw InputError(where + ": radius and position differ in length");
-    for (std::size_t i = 0; i < n; ++i) {
-        f.plan.push_back({x[3 * i] + origin.x, x[3 * i + 1] + origin.y});
-        f.z.push_back(x[3 * i + 2]);
-        f.volume.push_back(solver::dem::sphereVolume(f.radius[i]));
-        f.id.push_back(static_cast<std::int64_t>(i));
-    }
-    f.speed.assign(n, 0.0);
-    f.mass.assign(n, 0.0);
+    const auto radius = g.read<double>("radius");
+    if (radius.size() != n) throw InputError(where + ": radius and position differ in length");
+    Frame f;
+    for (std::size_t i = 0; i < n; ++i)
+        f.add({x[3 * i] + origin.x, x[3 * i + 1] + origin.y}, x[3 * i + 2], 0.0, 0.0, solver::dem::sphereVolume(radius[i]),
+              radius[i], static_cast<std::int64_t>(i));
     return f;
 }
 
@@ -77,15 +82,9 @@ Frame SimulateRun::particles(std::size_t index) const {
     const auto& P = s.particles;
     Frame f;
     f.time = s.time;
-    for (std::size_t i = 0; i < P.size(); ++i) {
-        f.plan.push_back({P.x[i].x() + origin.x, P.x[i].y() + origin.y});
-        f.z.push_back(P.x[i].z());
-        f.speed.push_back(P.v[i].norm());
-        f.mass.push_back(P.m[i]);
-        f.volume.push_back(P.m[i] / P.rho[i]);
-        f.radius.push_back(0.0);
-        f.id.push_back(P.id[i]);
-    }
+    for (std::size_t i = 0; i < P.size(); ++i)
+        f.add({P.x[i].x() + origin.x, P.x[i].y() + origin.y}, P.x[i].z(), P.v[i].norm(), P.m[i], P.m[i] / P.rho[i], 0.0,
+              P.id[i]);
     return f;
 }
 
@@ -95,15 +94,9 @@ Frame SimulateRun::grains(std::size_t index) const {
         const auto& G = s.grains;
         Frame f;
         f.time = s.time;
-        for (std::size_t i = 0; i < G.size(); ++i) {
-            f.plan.push_back({G.x[i].x() + origin.x, G.x[i].y() + origin.y});
-            f.z.push_back(G.x[i].z());
-            f.speed.push_back(G.v[i].norm());
-            f.mass.push_back(G.m[i]);
-            f.volume.push_back(solver::dem::sphereVolume(G.radius[i]));
-            f.radius.push_back(G.radius[i]);
-            f.id.push_back(G.id[i]);
-        }
+        for (std::size_t i = 0; i < G.size(); ++i)
+            f.add({G.x[i].x() + origin.x, G.x[i].y() + origin.y}, G.x[i].z(), G.v[i].norm(), G.m[i],
+                  solver::dem::sphereVolume(G.radius[i]), G.radius[i], G.id[i]);
         return f;
     }
     if (seededGrains.empty()) return {};

@@ -30,6 +30,7 @@ struct Frame {
     std::vector<std::int64_t> id;
     std::size_t size() const { return plan.size(); }
     double totalMass() const;
+    void add(Vec2 plan, double z, double speed, double mass, double volume, double radius, std::int64_t id);
 };
 
 struct SimulateRun {
