@@ -144,9 +144,9 @@ int simulate(const CaseFile& cf, const SimulateOptions& o) {
         if (!o.resume) writeGrains(dir, *sc.terrain);
         spdlog::info("simulate: local coordinates x = x_crs - ({:.3f}, {:.3f}) in {}; walls: {}", sc.terrain->originX,
                      sc.terrain->originY, sc.terrain->crsName, fmt::join(solver.partNames(), ", "));
-        if (grains)
+        if (grains && !hasGrains)
             spdlog::warn("simulate: {} DEM grains seeded in the sediment zones are written to grains.h5/grains.xdmf "
-                         "for inspection but NOT simulated: the SPH-DEM coupling is not in this run yet",
+                         "for inspection but NOT simulated: the case has no [[grain_material]] for them",
                          grains);
     }
     Schedule outputs{sc.outputInterval}, probeRows{sc.probeInterval}, checkpoints{sc.checkpointInterval};
@@ -368,9 +368,10 @@ int simulate(const CaseFile& cf, const SimulateOptions& o) {
                                    {"meaning", "positions are local: x_crs = x + x_m, y_crs = y + y_m, z unchanged"}};
         summary["hazard_maps"] = HazardMaxima::fileNames();
         summary["grains"] = {{"seeded", grains},
-                             {"simulated", false},
-                             {"note", "seeded and written to grains.h5 for inspection; the SPH-DEM coupling is not "
-                                      "in this run yet"}};
+                             {"simulated", hasGrains},
+                             {"note", hasGrains ? "seeded in the sediment zones (grains.h5) and simulated (grains.xdmf)"
+                                                : "seeded and written to grains.h5 for inspection only: the case has no "
+                                                  "[[grain_material]]"}};
     }
     std::ofstream(dir / "summary.json") << summary.dump(2) << '\n';
     staged.commit();

@@ -18,12 +18,21 @@ struct GrainBlock {
     solver::dem::PackedBlock block;
 };
 
+// Grains placed one by one (a terrain case's sediment zones, pipeline/TerrainSimulate).
+struct SeededGrains {
+    std::string key;  // "sediment zone 'transfer'", for messages
+    int material = 0;
+    std::vector<solver::Vec3> centres;  // local coordinates, m
+    std::vector<double> radii;          // m
+};
+
 struct GrainCase {
     std::vector<solver::dem::GrainMaterial> materials;
     solver::dem::DemParams dem;  // run-wide contact controls (the same in every grain material)
     std::vector<GrainBlock> blocks;
+    std::vector<SeededGrains> seeded;
     solver::CouplingParams coupling;
-    bool empty() const { return blocks.empty(); }
+    bool empty() const { return blocks.empty() && seeded.empty(); }
     std::vector<std::string> materialNames() const;
     std::string fingerprint() const;  // physics parameters as text (checkpoint guard)
 };

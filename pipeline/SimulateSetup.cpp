@@ -254,6 +254,7 @@ SimulationCase readSimulationCase(const CaseFile& cf, const SimulationInputs& in
         sc.rigids = readRigids(cf, sc.config);
     }
     sc.grains = readGrainCase(cf, sc.config.dim, sc.config.gravity);
+    if (terrain) addSedimentGrains(cf, sc);
     sc.endTime = cf.number("simulate.end_time");
     sc.outputInterval = cf.optionalNumber("simulate.output_interval").value_or(sc.endTime / 50.0);
     sc.probeInterval = cf.optionalNumber("simulate.probe_interval").value_or(sc.outputInterval / 10.0);
@@ -446,6 +447,15 @@ std::unique_ptr<solver::CoupledSolver> buildCoupledSolver(const SimulationCase& 
                 if (drums.keeps(fill.x[i], fill.radius[i]))
                     G.add(fill.x[i], fill.v[i], fill.radius[i], g.block.density, fill.material[i]);
         }
+        std::vector<std::string> keys;
+        for (const auto& g : gc.blocks) keys.push_back(g.key);
+        for (const auto& g : gc.seeded) {
+            start.push_back(G.size());
+            keys.push_back(g.key);
+            const double density = gc.materials.at(g.material).density;
+            for (std::size_t i = 0; i < g.centres.size(); ++i)
+                G.add(g.centres[i], solver::Vec3::Zero(), g.radii[i], density, g.material);
+        }
         start.push_back(G.size());
         for (const auto& r : sc.rigids) {  // every grain in front of every wall, none deep inside
             const double reach = 2.0 * G.maxRadius();
@@ -458,7 +468,7 @@ std::unique_ptr<solver::CoupledSolver> buildCoupledSolver(const SimulationCase& 
                     if (worst < G.radius[i] * (1 - 1e-9) || deep)
                         throw InputError(fmt::format("{}: {} overlaps {} '{}' ({}): its grain at {} (radius {} m) is {}; "
                                                      "grains must lie wholly in front of the walls",
-                                                     sc.file, gc.blocks[b].key, r.key, r.name, r.type, text(G.x[i]),
+                                                     sc.file, keys[b], r.key, r.name, r.type, text(G.x[i]),
                                                      G.radius[i],
                                                      deep || worst < 0 ? "behind the wall"
                                                                        : fmt::format("only {:.3g} m from it", worst)));

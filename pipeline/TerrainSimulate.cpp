@@ -134,6 +134,18 @@ void readTerrainCase(const CaseFile& cf, const SimulationInputs& in, SimulationC
     sc.terrain = std::move(run);
 }
 
+void addSedimentGrains(const CaseFile& cf, SimulationCase& sc) {
+    if (!sc.terrain || sc.grains.materials.empty()) return;
+    std::vector<std::string> names = sc.grains.materialNames();
+    const std::string want = cf.has("seeding.grain_material") ? cf.string("seeding.grain_material") : names.front();
+    const auto m = std::find(names.begin(), names.end(), want);
+    if (m == names.end())
+        throw InputError(fmt::format("{}: seeding.grain_material = \"{}\": no [[grain_material]] of that name (defined: {})",
+                                     cf.file().string(), want, fmt::join(names, ", ")));
+    for (const auto& s : sc.terrain->sediments)
+        sc.grains.seeded.push_back({fmt::format("sediment zone '{}'", s.zone), int(m - names.begin()), s.centres, s.radii});
+}
+
 void addSeededFluid(solver::Particles& p, const SeededFluid& f, const solver::MaterialParams& material, double L0,
                     double g) {
     const double mass = material.rho0 * L0 * L0 * L0;

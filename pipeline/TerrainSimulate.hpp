@@ -48,4 +48,9 @@ void addSeededFluid(solver::Particles& p, const SeededFluid& f, const solver::Ma
 // ParaView. Nothing is written when the case has no grains.
 void writeGrains(const std::filesystem::path& dir, const TerrainRun& run);
 
+// With a [[grain_material]] in the case, the sediment zones' grains join the run
+// (sc.grains.seeded, material seeding.grain_material); without one they are only written
+// for inspection. Call after readGrainCase.
+void addSedimentGrains(const CaseFile& cf, SimulationCase& sc);
+
 }  // namespace sabo

@@ -29,6 +29,9 @@ std::vector<ParamSpec> terrainSimulateParameters() {
          .doc = "Lattice spacing of the DEM grain columns in the sediment zones (the study: 1-2 m)."},
         {.key = "seeding.grain_radius_spread", .type = T::Number, .defaultValue = o.grainRadiusSpread, .min = 0,
          .max = 0.499, .doc = "Relative half-width of the uniform grain-radius distribution."},
+        {.key = "seeding.grain_material", .type = T::String, .defaultText = "the first [[grain_material]]",
+         .doc = "Grain material of the sediment zones' DEM grains. Without any [[grain_material]] the grains are "
+                "seeded and written to grains.h5 for inspection only."},
         {.key = "seeding.seed", .type = T::Integer, .defaultValue = static_cast<long long>(o.seed), .min = 0,
          .max = 1e18, .doc = "Random seed of the grain radii (same seed, same grains)."},
 

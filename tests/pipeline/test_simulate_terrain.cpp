@@ -9,6 +9,7 @@
 #include "pipeline/TerrainCase.hpp"
 #include "solver/fem/RigidSurface.hpp"
 #include "solver/io/Hdf5.hpp"
+#include "solver/io/GrainSnapshot.hpp"
 #include "solver/io/Snapshot.hpp"
 #include "terrain/Raster.hpp"
 
@@ -260,4 +261,72 @@ TEST_CASE("simulate runs the slurry of a terrain case over build-terrain's walls
     CHECK_THAT(bad(sim + " --set simulate.particle_spacing=2", "l0.log"),
                Catch::Contains("simulate.particle_spacing") && Catch::Contains("seeding.particle_spacing"));
     CHECK_THAT(bad(sim + " --set simulate.dimension=2", "dim.log"), Catch::Contains("simulate.dimension"));
+}
+
+// With a [[grain_material]] the sediment zone's grains join the run: they rest in the
+// lowered bed (none behind the terrain mesh beyond a small fraction of its radius), keep
+// their number and mass, and appear in the grain snapshots, the probes and the summary.
+TEST_CASE("simulate runs a terrain case's sediment grains with the slurry", "[simulate-terrain]") {
+    ScratchDir dir("simulate-terrain-grains");
+    SyntheticCase c(dir);
+    c.caseExtra = std::string(kSimulate) + R"(
+[[grain_material]]
+name = "debris"
+density = 2500.0
+youngs_modulus = 1.02e10
+poisson = 0.3
+friction = 1.0
+rolling_friction = 0.1
+)";
+    const fs::path file = c.write();
+    const fs::path out = dir / "out";
+    {
+        const auto r = runPipeline("build-terrain --case " + file.string() + " --out " + out.string(), dir / "bt.log");
+        INFO(r.output);
+        REQUIRE(r.exitCode == 0);
+    }
+    const auto r = runPipeline("simulate --case " + file.string() + " --out " + out.string() +
+                                   " --set simulate.end_time=0.3 --threads 2",
+                               dir / "sim.log");
+    INFO(r.output);
+    REQUIRE(r.exitCode == 0);
+    CHECK_THAT(r.output, !Catch::Contains("NOT simulated"));
+    const fs::path run = out / "simulate";
+    const auto summary = readJson(run / "summary.json");
+    CHECK(summary["grains"]["simulated"] == true);
+    const std::size_t seeded = summary["grains"]["seeded"].get<std::size_t>();
+    REQUIRE(seeded > 0);
+    CHECK(summary["dem_grains"].get<std::size_t>() == seeded);
+
+    TerrainCaseOptions o;
+    o.particleSpacing = 2.0;
+    const TerrainCase tc = loadTerrainCase(out, o);
+    const solver::RigidSurface terrain(meshPart(tc.walls, tc.walls.partIndex("terrain"), "terrain", "test"), 4.0);
+    std::vector<fs::path> files;
+    for (const auto& e : fs::directory_iterator(run / "snapshots"))
+        if (e.path().filename().string().rfind("grains_", 0) == 0) files.push_back(e.path());
+    std::sort(files.begin(), files.end());
+    REQUIRE(files.size() >= 2);
+    double mass0 = -1, worstPenetration = 0, fastest = 0;
+    for (const auto& f : files) {
+        const auto g = solver::io::readGrainSnapshot(f).grains;
+        CHECK(g.size() == seeded);
+        double m = 0;
+        for (std::size_t i = 0; i < g.size(); ++i) {
+            m += g.m[i];
+            fastest = std::max(fastest, g.v[i].norm());
+            double d = 4.0;
+            terrain.forEachPartHit(g.x[i], 4.0, [&](const solver::SurfaceHit& h) { d = std::min(d, h.distance); });
+            worstPenetration = std::max(worstPenetration, (g.radius[i] - d) / g.radius[i]);
+        }
+        if (mass0 < 0) mass0 = m;
+        CHECK(m == mass0);
+    }
+    std::cout << "terrain simulate with grains: " << seeded << " grains, deepest overlap with the terrain "
+              << 100 * worstPenetration << "% of a radius, fastest grain " << fastest << " m/s\n";
+    CHECK(worstPenetration < 0.05);
+    std::ifstream probes(run / "probes.csv");
+    std::string header;
+    std::getline(probes, header);
+    CHECK_THAT(header, Catch::Contains("terrain_debris_fz_N") && Catch::Contains("kinetic_energy_debris_J"));
 }
