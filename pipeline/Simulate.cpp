@@ -145,7 +145,7 @@ int simulate(const CaseFile& cf, const SimulateOptions& o) {
         spdlog::info("simulate: local coordinates x = x_crs - ({:.3f}, {:.3f}) in {}; walls: {}", sc.terrain->originX,
                      sc.terrain->originY, sc.terrain->crsName, fmt::join(solver.partNames(), ", "));
         if (grains && !hasGrains)
-            spdlog::warn("simulate: {} DEM grains seeded in the sediment zones are written to grains.h5/grains.xdmf "
+            spdlog::warn("simulate: {} DEM grains seeded in the sediment zones are written to grains.h5/grains_seeded.xdmf "
                          "for inspection but NOT simulated: the case has no [[grain_material]] for them",
                          grains);
     }

@@ -187,11 +187,11 @@ void writeGrains(const fs::path& dir, const TerrainRun& run) {
         root.setAttribute("origin", std::vector<double>{run.originX, run.originY});
         root.setAttribute("crs", run.crsWkt);
         root.setAttribute("zones", fmt::format("{}", fmt::join(zones, ",")));
-        root.setAttribute("simulated", std::int64_t{0});
+        root.setAttribute("state", std::string("as seeded, t = 0"));
     }
-    std::ofstream x(dir / "grains.xdmf");
+    std::ofstream x(dir / "grains_seeded.xdmf");  // grains.xdmf is the simulated series
     x << "<?xml version=\"1.0\" ?>\n<!DOCTYPE Xdmf SYSTEM \"Xdmf.dtd\" []>\n<Xdmf Version=\"3.0\">\n <Domain>\n"
-      << fmt::format("  <!-- DEM grains as seeded (not simulated yet); local coordinates: x_crs = x + {:.3f}, "
+      << fmt::format("  <!-- DEM grains as seeded; local coordinates: x_crs = x + {:.3f}, "
                      "y_crs = y + {:.3f} ({}) -->\n",
                      run.originX, run.originY, run.crsName)
       << "  <Grid Name=\"grains\" GridType=\"Uniform\">\n"

@@ -4,8 +4,8 @@
 // and the structures as rigid walls, all from what `pipeline build-terrain` wrote into
 // the same --out folder (TerrainCase.hpp), in local coordinates (x_local = x_crs -
 // origin). [[fluid]] and [[rigid]] are not used there. The grains seeded in the sediment
-// zones are written for inspection (grains.h5 + grains.xdmf) but not simulated yet: the
-// SPH-DEM coupling lands with its own issue.
+// zones are written as seeded (grains.h5 + grains_seeded.xdmf) and, with a
+// [[grain_material]] in the case, simulated with the slurry (addSedimentGrains).
 //
 // [[scenario]] tables name variants of a case: structures to remove and `set` overrides
 // ("key=value", applied before --set). `pipeline simulate --scenario NAME` writes
@@ -44,8 +44,8 @@ void addSeededFluid(solver::Particles& p, const SeededFluid& f, const solver::Ma
                     double g);
 
 // DIR/grains.h5 (position n x 3 float64 local m, radius float64 m, zone int32 index;
-// attributes origin [x, y] CRS m, crs, zones, simulated = 0) and grains.xdmf for
-// ParaView. Nothing is written when the case has no grains.
+// attributes origin [x, y] CRS m, crs, zones, state) and grains_seeded.xdmf for
+// ParaView (grains.xdmf is the simulated series). Nothing is written when the case has no grains.
 void writeGrains(const std::filesystem::path& dir, const TerrainRun& run);
 
 // With a [[grain_material]] in the case, the sediment zones' grains join the run

@@ -13,6 +13,7 @@
 #include "solver/io/Snapshot.hpp"
 #include "terrain/Raster.hpp"
 
+#include "PipelineRun.hpp"
 #include "SyntheticCase.hpp"
 
 #include <catch2/catch.hpp>
@@ -168,7 +169,7 @@ TEST_CASE("simulate runs the slurry of a terrain case over build-terrain's walls
         const auto grains = solver::io::hdf5::File::openReadOnly(run / "grains.h5");
         CHECK(grains.root().read<double>("radius").size() == tc.sediments.at(0).bed.radii.size());
         CHECK(grains.root().doublesAttribute("origin") == std::vector<double>{tc.origin.x, tc.origin.y});
-        CHECK(fs::exists(run / "grains.xdmf"));
+        CHECK(fs::exists(run / "grains_seeded.xdmf"));
     }
     // probes.csv has a force column per part.
     {
@@ -329,4 +330,7 @@ rolling_friction = 0.1
     std::string header;
     std::getline(probes, header);
     CHECK_THAT(header, Catch::Contains("terrain_debris_fz_N") && Catch::Contains("kinetic_energy_debris_J"));
+    // The seeded bed and the simulated series each keep their own ParaView index.
+    CHECK(fs::exists(run / "grains_seeded.xdmf"));
+    CHECK_THAT(test::run::readText(run / "grains.xdmf"), Catch::Contains("grains_000001.h5"));
 }
