@@ -36,6 +36,17 @@ add_library(sabo_warnings INTERFACE)
 # Designated initialisers that leave members at their defaults are intended.
 target_compile_options(sabo_warnings INTERFACE -Wall -Wextra -Wno-missing-field-initializers)
 
+# Code generation for the SPH pair loops (tests/bench/bench_sph_dambreak_obstacle.cpp).
+# -fno-math-errno lets sqrt compile to one instruction (no errno branch; nothing here
+# reads errno). -march=native adds FMA/AVX2 and popcnt; CI builds and runs on the same
+# machine, so it is on by default (OFF for binaries that must run elsewhere). Never
+# -ffast-math: the solver's NaN checks and bit-identical runs depend on IEEE semantics.
+option(SABO_NATIVE "Optimise for the build machine's CPU (-march=native)" ON)
+add_compile_options(-fno-math-errno)
+if(SABO_NATIVE)
+  add_compile_options(-march=native)
+endif()
+
 add_subdirectory(terrain)
 add_subdirectory(mesh)
 add_subdirectory(solver)

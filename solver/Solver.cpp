@@ -23,6 +23,23 @@
 namespace sabo::solver {
 
 namespace {
+// Plain-double helpers for the loops vectorised across neighbours (see Xyz).
+Xyz xyz(const Vec3& v) { return {v.x(), v.y(), v.z()}; }
+Xyz at(const double* packed, std::size_t j) { return {packed[3 * j], packed[3 * j + 1], packed[3 * j + 2]}; }
+Xyz minus(const Xyz& a, const Xyz& b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
+Xyz times(const Xyz& a, double f) { return {a.x * f, a.y * f, a.z * f}; }
+
+// Kernel factors of i's listed pairs, 8 at a time (a function of its own: inside the
+// OpenMP region GCC does not vectorise it).
+void storeGradFactors(const Kernel& kernel, const Xyz& xi, const double* X, const std::uint32_t* list,
+                      std::uint32_t count, double* factor) {
+#pragma omp simd
+    for (std::uint32_t k = 0; k < count; ++k) {
+        const Xyz xij = minus(xi, at(X, list[k]));
+        factor[k] = kernel.gradFactor(std::sqrt(xij.dot(xij)));
+    }
+}
+
 SolverConfig validated(SolverConfig c) {
     c.validate("solver");
     if (c.dim == 2 && c.gravity.y() != 0.0)
@@ -61,6 +78,8 @@ void Solver::prepare() {
             throw InputError(fmt::format("particle {}: a 2D run needs y = 0 and v_y = 0", i));
     }
     pOverRho2_.resize(n);
+    pCutOfMaterial_.clear();
+    for (const auto& m : materials_) pCutOfMaterial_.push_back(m.p_cut);
     soundSpeed_.resize(n);
     sOverRho2_.resize(n);
     pairCount_.resize(n);
@@ -183,29 +202,41 @@ void Solver::updateNeighbours() {
     buildNeighbourLists();
 }
 
-// One cell search per step: both pair passes then walk these lists (the 27-cell search
-// visits ~6 candidates per neighbour). Each particle owns a fixed-stride slot range, so the
-// lists (in cell order, j = i included for its mirror image) do not depend on threads.
+// One cell search per step: both pair passes then walk these lists (the cell search
+// visits ~2.5 candidates per neighbour). Each particle owns a fixed-stride slot range, so
+// the lists (in cell order, j = i included for its mirror image) do not depend on threads.
 void Solver::buildNeighbourLists() {
     const Particles& P = particles_;
     const std::size_t n = P.size();
-    const double R = kernel_.support();
+    const double R = kernel_.support(), R2 = R * R;
     nbrCount_.resize(n);
     for (;;) {
         nbr_.resize(n * nbrStride_);
+        nbrGradFactor_.resize(n * nbrStride_);
         std::uint32_t most = 0;
         const auto count = static_cast<std::int64_t>(n);
+        const std::uint32_t* order = grid_.order().data();
+        const double *xs = grid_.sortedPositions(), *X = P.x.data()->data();
 #pragma omp parallel for schedule(dynamic, 512) reduction(max : most) if (count >= parallelMinParticles)
         for (std::int64_t i = 0; i < count; ++i) {
-            std::uint32_t c = 0;
             std::uint32_t* mine = nbr_.data() + std::size_t(i) * nbrStride_;
-            const std::uint32_t stride = nbrStride_;
-            grid_.forEachNeighbor(P.x, std::size_t(i), R, [&](std::uint32_t j, const Vec3&, double) {
-                if (c < stride) mine[c] = j;
-                ++c;
+            const std::uint32_t last = nbrStride_ - 1;
+            const Vec3& xi = P.x[std::size_t(i)];
+            // Branch-free compaction: every candidate is written, only neighbours advance
+            // c (a branch on r < R mispredicts for a third of the candidates). Overflowing
+            // lists pile onto the last slot and are redone with a larger stride below.
+            std::uint32_t c = 0;
+            grid_.forEachCandidateRange(xi, R, [&](std::uint32_t b, std::uint32_t e) {
+                for (std::uint32_t k = b; k < e; ++k) {
+                    const double dx = xi.x() - xs[3 * k], dy = xi.y() - xs[3 * k + 1], dz = xi.z() - xs[3 * k + 2];
+                    mine[std::min(c, last)] = order[k];
+                    c += (dx * dx + dy * dy + dz * dz < R2) ? 1u : 0u;
+                }
             });
             nbrCount_[i] = c;
             most = std::max(most, c);
+            if (c > nbrStride_) continue;
+            storeGradFactors(kernel_, xyz(xi), X, mine, c, nbrGradFactor_.data() + std::size_t(i) * nbrStride_);
         }
         if (most <= nbrStride_) break;
         nbrStride_ = most + most / 4 + 1;  // grow with margin and redo (rare)
@@ -278,33 +309,178 @@ void Solver::updatePressure() {
 // Kicking rho together with v instead (both from the same stale rates) is forward Euler
 // on the acoustic mode and grows without bound at CFL 0.25 (a column at rest explodes).
 // One pass gathers the velocity gradient and the density rate; a second applies them.
+// The fluid-pair loops run 8 neighbours at a time (omp simd; reductions in fixed lanes,
+// so the sums depend on the list alone, never on the thread). Plain doubles throughout:
+// see Xyz. j = i needs no branch: its kernel factor is 0, so every term vanishes.
+template <bool DensityDiffusion>
+void Solver::sumFluidKinematics(std::size_t i, Mat3& L, double& drho) const {
+    const Particles& P = particles_;
+    const NeighbourList nb = listedNeighbours(i);
+    const double *X = P.x.data()->data(), *V = P.v.data()->data(), *m = P.m.data(), *rho = P.rho.data();
+    const Xyz xi = xyz(P.x[i]), vi = xyz(P.v[i]);
+    const double h = kernel_.h(), delta = config_.delta_sph, rhoi = P.rho[i], c0i = materials_[P.material[i]].c0;
+    double l0 = 0, l1 = 0, l2 = 0, l3 = 0, l4 = 0, l5 = 0, l6 = 0, l7 = 0, l8 = 0, d = 0;
+#pragma omp simd reduction(+ : l0, l1, l2, l3, l4, l5, l6, l7, l8, d)
+    for (std::uint32_t k = 0; k < nb.count; ++k) {
+        const std::size_t j = nb.j[k];
+        const Xyz xij = minus(xi, at(X, j)), gW = times(xij, nb.gradFactor[k]), vij = minus(vi, at(V, j));
+        const double mj = m[j], rhoj = rho[j];
+        const velocity_gradient::Tensor9 t = velocity_gradient::pair(mj, rhoj, vij, gW);  // of v_ij: L gets -t
+        l0 += t.e[0], l1 += t.e[1], l2 += t.e[2], l3 += t.e[3], l4 += t.e[4], l5 += t.e[5];
+        l6 += t.e[6], l7 += t.e[7], l8 += t.e[8];
+        d += continuity::pair(mj, vij, gW);
+        if constexpr (DensityDiffusion)
+            d += density_diffusion::pair(delta, h, c0i, rhoi, rhoj, mj, xij.dot(gW), xij.dot(xij));
+    }
+    L << -l0, -l1, -l2, -l3, -l4, -l5, -l6, -l7, -l8;
+    drho = d;
+}
+
+Vec3 Solver::sumFluidMomentum(std::size_t i) const {
+    const Particles& P = particles_;
+    const NeighbourList nb = listedNeighbours(i);
+    const double *X = P.x.data()->data(), *V = P.v.data()->data(), *m = P.m.data(), *rho = P.rho.data();
+    const double *c = soundSpeed_.data(), *pr = pOverRho2_.data();
+    const Sym3* sr = sOverRho2_.data();
+    const Xyz xi = xyz(P.x[i]), vi = xyz(P.v[i]);
+    const double h = kernel_.h(), alpha = config_.av_alpha, beta = config_.av_beta;
+    const double rhoi = P.rho[i], ci = soundSpeed_[i], pri = pOverRho2_[i];
+    const Sym3 sri = sOverRho2_[i];
+    double ax = 0, ay = 0, az = 0;
+#pragma omp simd reduction(+ : ax, ay, az)
+    for (std::uint32_t k = 0; k < nb.count; ++k) {
+        const std::size_t j = nb.j[k];
+        const Xyz xij = minus(xi, at(X, j)), gW = times(xij, nb.gradFactor[k]), vij = minus(vi, at(V, j));
+        const double rhoj = rho[j];
+        const double pi = artificial_viscosity::pi(vij.dot(xij), xij.dot(xij), h, ci, c[j], rhoi, rhoj, alpha, beta);
+        const Sym3 srj{sr[j].xx, sr[j].yy, sr[j].zz, sr[j].xy, sr[j].xz, sr[j].yz};  // by component: vectorises
+        const Xyz a = momentum::pair(m[j], pri, pr[j], sri, srj, pi, gW);
+        ax += a.x, ay += a.y, az += a.z;
+    }
+    return {ax, ay, az};
+}
+
+// Most neighbours have no image within the support (they lie far from the wall), so the
+// image sums run over a selection: a branch-free compaction of the listed j whose image
+// across the set lies in front of every plane and within 2h, in list order.
+template <class F>
+void Solver::forEachImageSet(std::size_t i, const mirror_wall::Plane* planes, F&& f) const {
+    static thread_local std::vector<std::uint32_t> selected;  // grows once per thread
+    const NeighbourList nb = listedNeighbours(i);
+    if (selected.size() < nb.count) selected.resize(nbrStride_);
+    const double* X = particles_.x.data()->data();
+    const Xyz xi = xyz(particles_.x[i]);
+    const double R2 = kernel_.support() * kernel_.support();
+    auto call = [&]<int NP>(unsigned mask) {
+        mirror_wall::PlaneSet<NP> set;
+        int q = 0;
+        for (unsigned k = 0; mask >> k; ++k)
+            if ((mask >> k) & 1u) {
+                set.n[q] = xyz(planes[k].n);
+                set.d[q++] = planes[k].d;
+            }
+        std::uint32_t count = 0;
+        for (std::uint32_t k = 0; k < nb.count; ++k) {
+            Xyz xim, shift;
+            const bool inFront = mirror_wall::image(set, minus(xi, at(X, nb.j[k])), xim, shift);
+            selected[count] = nb.j[k];
+            count += (inFront && xim.dot(xim) < R2) ? 1u : 0u;
+        }
+        f(set, mask, selected.data(), count);
+    };
+    for (int k = 0; k < imageCount_[i]; ++k) {
+        const unsigned mask = imageMask_[i * maxImages + k];
+        switch (mirror_wall::planeCount(mask)) {
+            case 1: call.template operator()<1>(mask); break;
+            case 2: call.template operator()<2>(mask); break;
+            case 3: call.template operator()<3>(mask); break;
+            default: call.template operator()<maxWallHits>(mask); break;
+        }
+    }
+}
+
+template <int NP>
+void Solver::sumImageKinematics(std::size_t i, const mirror_wall::PlaneSet<NP>& planes, const std::uint32_t* js,
+                                std::uint32_t count, const Vec3& wallVelocity, Mat3& L, double& drho) const {
+    const Particles& P = particles_;
+    const double *X = P.x.data()->data(), *V = P.v.data()->data(), *m = P.m.data(), *rho = P.rho.data();
+    const Xyz xi = xyz(P.x[i]), vi = xyz(P.v[i]);
+    const bool noSlip = config_.contact.no_slip;
+    const Xyz vw2 = xyz(2.0 * wallVelocity);
+    const Kernel& kernel = kernel_;
+    double l0 = 0, l1 = 0, l2 = 0, l3 = 0, l4 = 0, l5 = 0, l6 = 0, l7 = 0, l8 = 0, d = 0;
+#pragma omp simd reduction(+ : l0, l1, l2, l3, l4, l5, l6, l7, l8, d)
+    for (std::uint32_t k = 0; k < count; ++k) {
+        const std::size_t j = js[k];
+        Xyz xim, shift;
+        mirror_wall::image(planes, minus(xi, at(X, j)), xim, shift);
+        const Xyz gW = times(xim, kernel.gradFactor(std::sqrt(xim.dot(xim)))), vj = at(V, j);
+        const Xyz vij = minus(vi, mirror_wall::reflect(vj, planes));
+        // No-slip image velocity 2 v_wall - v_j (Adami et al. 2012, eq. 22).
+        const Xyz vGrad = noSlip ? Xyz{vi.x + vj.x - vw2.x, vi.y + vj.y - vw2.y, vi.z + vj.z - vw2.z} : vij;
+        const velocity_gradient::Tensor9 t = velocity_gradient::pair(m[j], rho[j], vGrad, gW);
+        l0 += t.e[0], l1 += t.e[1], l2 += t.e[2], l3 += t.e[3], l4 += t.e[4], l5 += t.e[5];
+        l6 += t.e[6], l7 += t.e[7], l8 += t.e[8];
+        d += continuity::pair(m[j], vij, gW);
+    }
+    Mat3 sum;
+    sum << l0, l1, l2, l3, l4, l5, l6, l7, l8;
+    L -= sum;
+    drho += d;
+}
+
+template <int NP>
+Vec3 Solver::sumImageMomentum(std::size_t i, const mirror_wall::PlaneSet<NP>& planes, const std::uint32_t* js,
+                              std::uint32_t count, const Vec3& wallVelocity) const {
+    const Particles& P = particles_;
+    const double *X = P.x.data()->data(), *V = P.v.data()->data(), *m = P.m.data(), *rho = P.rho.data();
+    const double *c = soundSpeed_.data(), *p = P.p.data(), *pCut = pCutOfMaterial_.data();
+    const std::int32_t* material = P.material.data();
+    const Sym3* sr = sOverRho2_.data();
+    const Xyz xi = xyz(P.x[i]), vi = xyz(P.v[i]), g = xyz(gravity::acceleration(config_.gravity));
+    const double h = kernel_.h(), alpha = config_.av_alpha, beta = config_.av_beta;
+    const double rhoi = P.rho[i], ci = soundSpeed_[i], pri = pOverRho2_[i];
+    const Sym3 sri = sOverRho2_[i];
+    const bool noSlip = config_.contact.no_slip;
+    const Xyz vw2 = xyz(2.0 * wallVelocity);
+    const Kernel& kernel = kernel_;
+    double ax = 0, ay = 0, az = 0;
+#pragma omp simd reduction(+ : ax, ay, az)
+    for (std::uint32_t k = 0; k < count; ++k) {
+        const std::size_t j = js[k];
+        Xyz xim, shift;
+        mirror_wall::image(planes, minus(xi, at(X, j)), xim, shift);
+        const double ri2 = xim.dot(xim);
+        const Xyz gW = times(xim, kernel.gradFactor(std::sqrt(ri2)));
+        // Pressure extrapolated hydrostatically to the image (Adami et al. 2012, eq. 27),
+        // density from the EOS's local slope.
+        const double pj = std::max(p[j] + rho[j] * g.dot(shift), pCut[material[j]]);
+        const double cj = c[j], rhoj = rho[j] + (pj - p[j]) / (cj * cj);
+        const Xyz vj = at(V, j);
+        const Xyz vij = noSlip ? Xyz{vi.x + vj.x - vw2.x, vi.y + vj.y - vw2.y, vi.z + vj.z - vw2.z}
+                               : minus(vi, mirror_wall::reflect(vj, planes));
+        const double pi = artificial_viscosity::pi(vij.dot(xim), ri2, h, ci, cj, rhoi, rhoj, alpha, beta);
+        const Sym3 srj = mirror_wall::reflect(Sym3{sr[j].xx, sr[j].yy, sr[j].zz, sr[j].xy, sr[j].xz, sr[j].yz}, planes);
+        const Xyz a = momentum::pair(m[j], pri, pj / (rhoj * rhoj), sri, srj, pi, gW);
+        ax += a.x, ay += a.y, az += a.z;
+    }
+    return {ax, ay, az};
+}
+
 void Solver::updateKinematics(double dt) {
     Particles& P = particles_;
-    const double h = kernel_.h(), delta = config_.delta_sph;
-    const bool noSlip = config_.contact.no_slip;
     forEachParticle(P.size(), [&](std::size_t i) {
-        Mat3 L = Mat3::Zero();
-        double drho = 0.0;
-        const Vec3 vi = P.v[i];
-        const double rhoi = P.rho[i], c0i = materials_[P.material[i]].c0;
-        forEachListedNeighbour(i, [&](std::uint32_t j, const Vec3& xij, double r2) {  // fluid pairs
-            if (j == i) return;
-            const Vec3 gW = kernel_.gradW(xij, std::sqrt(r2));
-            const Vec3 vij = vi - P.v[j];
-            L -= velocity_gradient::pair(P.m[j], P.rho[j], vij, gW);
-            drho += continuity::pair(P.m[j], vij, gW);
-            if (delta > 0.0) drho += density_diffusion::pair(delta, h, c0i, rhoi, P.rho[j], P.m[j], xij, r2, gW);
-        });
+        Mat3 L;
+        double drho;
+        if (config_.delta_sph > 0.0)
+            sumFluidKinematics<true>(i, L, drho);
+        else
+            sumFluidKinematics<false>(i, L, drho);
         if (imageCount_[i] > 0) {  // mirror images of the neighbours (and of i) behind walls
             mirror_wall::Plane planes[maxWallHits];
             wallPlanes(i, planes);
-            forEachMirrorImage(i, planes, [&](std::uint32_t j, unsigned mask, const Vec3&, const Vec3&, double,
-                                              const Vec3& gW) {
-                const Vec3 vij = vi - mirror_wall::reflect(P.v[j], planes, mask);
-                // No-slip image velocity 2 v_wall - v_j (Adami et al. 2012, eq. 22).
-                L -= velocity_gradient::pair(P.m[j], P.rho[j],
-                                             noSlip ? Vec3(vi + P.v[j] - 2.0 * imageWallVelocity(i, mask)) : vij, gW);
-                drho += continuity::pair(P.m[j], vij, gW);
+            forEachImageSet(i, planes, [&](const auto& set, unsigned mask, const std::uint32_t* js, std::uint32_t count) {
+                sumImageKinematics(i, set, js, count, imageWallVelocity(i, mask), L, drho);
             });
         }
         P.drho[i] = drho;
@@ -327,41 +503,20 @@ void Solver::updateKinematics(double dt) {
 
 void Solver::computeRates() {
     Particles& P = particles_;
-    const double h = kernel_.h();
     const Vec3 g = gravity::acceleration(config_.gravity);
-    const double alpha = config_.av_alpha, beta = config_.av_beta;
-    const bool noSlip = config_.contact.no_slip;
     forEachParticle(P.size(), [&](std::size_t i) {
-        Vec3 acc = Vec3::Zero();
-        const Vec3 vi = P.v[i];
-        const double rhoi = P.rho[i], ci = soundSpeed_[i], pri = pOverRho2_[i];
-        const Sym3 sri = sOverRho2_[i];
-        forEachListedNeighbour(i, [&](std::uint32_t j, const Vec3& xij, double r2) {  // fluid pairs
-            if (j == i) return;
-            const Vec3 gW = kernel_.gradW(xij, std::sqrt(r2));
-            const Vec3 vij = vi - P.v[j];
-            const double pi = artificial_viscosity::pi(vij, xij, r2, h, ci, soundSpeed_[j], rhoi, P.rho[j], alpha, beta);
-            acc += momentum::pair(P.m[j], pri, pOverRho2_[j], sri, sOverRho2_[j], pi, gW);
-        });
+        const Vec3 acc = sumFluidMomentum(i);
         std::int64_t pairs = std::int64_t(nbrCount_[i]) - 1;
         mirror_wall::Plane planes[maxWallHits];
         const int nPlanes = wallPlanes(i, planes);
         Vec3* wallAcc = &wallForce_[i * maxWallHits];
         for (int k = 0; k < nPlanes; ++k) wallAcc[k] = Vec3::Zero();
         if (imageCount_[i] > 0) {  // mirror images: their force is the walls' force
-            forEachMirrorImage(i, planes, [&](std::uint32_t j, unsigned mask, const Vec3& xi, const Vec3& shift,
-                                              double ri2, const Vec3& gW) {
-                ++pairs;
-                const MaterialParams& mj = materials_[P.material[j]];
-                const double pj = std::max(P.p[j] + P.rho[j] * g.dot(shift), mj.p_cut);
-                const double cj = soundSpeed_[j], rhoj = P.rho[j] + (pj - P.p[j]) / (cj * cj);
-                const Vec3 vij = noSlip ? Vec3(vi + P.v[j] - 2.0 * imageWallVelocity(i, mask))
-                                        : Vec3(vi - mirror_wall::reflect(P.v[j], planes, mask));
-                const double pi = artificial_viscosity::pi(vij, xi, ri2, h, ci, cj, rhoi, rhoj, alpha, beta);
-                const Vec3 a = momentum::pair(P.m[j], pri, pj / (rhoj * rhoj), sri,
-                                              mirror_wall::reflect(sOverRho2_[j], planes, mask), pi, gW);
-                const Vec3 share = a / double(mirror_wall::planeCount(mask));  // corner images are shared
-                for (int q = 0; q < nPlanes; ++q)
+            forEachImageSet(i, planes, [&](const auto& set, unsigned mask, const std::uint32_t* js, std::uint32_t count) {
+                pairs += count;
+                const Vec3 share = sumImageMomentum(i, set, js, count, imageWallVelocity(i, mask)) /
+                                   double(mirror_wall::planeCount(mask));
+                for (int q = 0; q < nPlanes; ++q)  // corner images are shared
                     if ((mask >> q) & 1u) wallAcc[q] += share;
             });
         }

@@ -96,33 +96,33 @@ private:
     void drift(double dt);
     void updateNeighbours();
     void buildNeighbourLists();
-    // f(j, mask, xijImage, shift, r2Image, gradW) for each mirror image (across the plane
-    // set `mask`) of a listed neighbour j of i that falls within the kernel support.
-    template <class F>
-    void forEachMirrorImage(std::size_t i, const mirror_wall::Plane* planes, F&& f) const {
-        const std::uint8_t* masks = &imageMask_[i * maxImages];
-        const double R2 = kernel_.support() * kernel_.support();
-        forEachListedNeighbour(i, [&](std::uint32_t j, const Vec3& xij, double) {
-            for (int k = 0; k < imageCount_[i]; ++k) {
-                Vec3 xi, shift;
-                if (!mirror_wall::image(planes, masks[k], xij, xi, shift)) continue;
-                const double ri2 = xi.squaredNorm();
-                if (!(ri2 < R2)) continue;
-                f(j, unsigned(masks[k]), xi, shift, ri2, kernel_.gradW(xi, std::sqrt(ri2)));
-            }
-        });
+    // The listed neighbours of i as arrays, for the loops vectorised across neighbours.
+    struct NeighbourList {
+        const std::uint32_t* j;
+        const double* gradFactor;  // grad W_ij = x_ij * gradFactor
+        std::uint32_t count;
+    };
+    NeighbourList listedNeighbours(std::size_t i) const {
+        return {nbr_.data() + i * nbrStride_, nbrGradFactor_.data() + i * nbrStride_, nbrCount_[i]};
     }
-    // f(j, xij, r2) for the listed neighbours of i (j = i included), in cell order.
+    // Fluid-pair sums of the two passes (no mirror images): velocity gradient L_i and
+    // density rate of i; acceleration of i by momentum and artificial viscosity.
+    template <bool DensityDiffusion>
+    void sumFluidKinematics(std::size_t i, Mat3& L, double& drho) const;
+    Vec3 sumFluidMomentum(std::size_t i) const;
+    // The same over the mirror images, across one plane set, of the neighbours js of i
+    // (PHYSICS.md 5, MirrorWall.hpp); wallVelocity = imageWallVelocity of the set (no-slip
+    // images). Kinematics adds to L and drho. The momentum sum is the walls' share.
+    template <int NP>
+    void sumImageKinematics(std::size_t i, const mirror_wall::PlaneSet<NP>& planes, const std::uint32_t* js,
+                            std::uint32_t count, const Vec3& wallVelocity, Mat3& L, double& drho) const;
+    template <int NP>
+    Vec3 sumImageMomentum(std::size_t i, const mirror_wall::PlaneSet<NP>& planes, const std::uint32_t* js,
+                          std::uint32_t count, const Vec3& wallVelocity) const;
+    // f(planeSet, mask, js, count) for each image plane set of i (NP = planes in the set,
+    // 1 to 4), js the neighbours whose image lies in front of the planes within 2h.
     template <class F>
-    void forEachListedNeighbour(std::size_t i, F&& f) const {
-        const std::uint32_t* list = nbr_.data() + i * nbrStride_;
-        const Vec3& xi = particles_.x[i];
-        for (std::uint32_t k = 0; k < nbrCount_[i]; ++k) {
-            const std::uint32_t j = list[k];
-            const Vec3 xij = xi - particles_.x[j];
-            f(j, xij, xij.squaredNorm());
-        }
-    }
+    void forEachImageSet(std::size_t i, const mirror_wall::Plane* planes, F&& f) const;
     void findWallHits();  // nearest wall parts within 2h of each particle, kept for the step
     int wallPlanes(std::size_t i, mirror_wall::Plane* planes) const;  // from the hits of i
     // Velocity of the wall behind the mirror image `mask` of i's neighbours (its first
@@ -157,10 +157,16 @@ private:
 
     // Per-particle scratch, recomputed every step (sized once).
     std::vector<double> pOverRho2_, soundSpeed_;
+    std::vector<double> pCutOfMaterial_;  // Pa, materials_[m].p_cut (gathered by the image loops)
     std::vector<Sym3> sOverRho2_;
     std::vector<std::int64_t> pairCount_;
     std::uint32_t nbrStride_ = 64;                   // slots per particle in nbr_
     std::vector<std::uint32_t> nbr_, nbrCount_;      // neighbour lists of this step
+    // Per list entry: the kernel's gradFactor(r_ij), so both pair passes skip the sqrt and
+    // the kernel. It is the same for (i, j) and (j, i) (a function of r_ij alone), so pair
+    // forces still cancel exactly. (double: GCC 12 does not vectorise the float store, and
+    // the extra 4 bytes per pair cost little next to the pair arithmetic.)
+    std::vector<double> nbrGradFactor_;
     struct WallHit {
         SurfaceHit hit;
         int wall;  // index into walls_

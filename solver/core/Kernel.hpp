@@ -37,24 +37,30 @@ public:
         return norm_ * t * t * t * t * (2.0 * q + 1.0);
     }
 
+    // Pieces are selected, not branched to, so that loops over pairs vectorise (the type
+    // and dimension tests are loop-invariant and get hoisted).
     double dWdr(double r) const {
         const double q = r * invH_;
-        if (q >= 2.0) return 0.0;
         const double f = norm_ * invH_;
+        double d;
         if (type_ == KernelType::CubicSpline) {
-            if (q < 1.0) return f * (-3.0 * q + 2.25 * q * q);
             const double t = 2.0 - q;
-            return f * (-0.75 * t * t);
+            d = q < 1.0 ? -3.0 * q + 2.25 * q * q : -0.75 * t * t;
+        } else {
+            const double t = 1.0 - 0.5 * q;
+            d = dim_ == 1 ? -3.0 * q * t * t  // d/dq of (1-q/2)^3 (1.5q+1)
+                          : -5.0 * q * t * t * t;
         }
-        const double t = 1.0 - 0.5 * q;
-        if (dim_ == 1) return f * (-3.0 * q * t * t);  // d/dq of (1-q/2)^3 (1.5q+1)
-        return f * (-5.0 * q * t * t * t);
+        return q < 2.0 ? f * d : 0.0;
     }
 
+    // (dW/dr) / r, so that grad_i W = xij * gradFactor(r); 0 at r = 0 (the gradient of a
+    // particle on itself, or of two coincident ones, vanishes by symmetry).
+    // (dW/dr vanishes at r = 0; dividing by 1 there keeps the division unconditional.)
+    double gradFactor(double r) const { return dWdr(r) / (r > 0.0 ? r : 1.0); }
+
     // grad_i W(x_i - x_j) for xij = x_i - x_j at distance r = |xij| (0 at r = 0).
-    Vec3 gradW(const Vec3& xij, double r) const {
-        return r > 0.0 ? Vec3(xij * (dWdr(r) / r)) : Vec3::Zero();
-    }
+    Vec3 gradW(const Vec3& xij, double r) const { return xij * gradFactor(r); }
 
 private:
     KernelType type_;

@@ -9,6 +9,14 @@ namespace sabo::solver {
 using Vec3 = Eigen::Vector3d;
 using Mat3 = Eigen::Matrix3d;
 
+// Plain 3-vector for the pair loops that are vectorised across neighbours (Solver.cpp):
+// GCC cannot vectorise a loop over Eigen 3-vectors (Eigen's partial 2-wide packets), but
+// vectorises plain doubles 8 neighbours at a time.
+struct Xyz {
+    double x, y, z;
+    double dot(const Xyz& o) const { return x * o.x + y * o.y + z * o.z; }
+};
+
 // Symmetric 3x3 tensor stored as 6 components (Voigt order xx, yy, zz, xy, xz, yz).
 struct Sym3 {
     double xx = 0, yy = 0, zz = 0, xy = 0, xz = 0, yz = 0;
@@ -36,6 +44,9 @@ struct Sym3 {
     Vec3 operator*(const Vec3& v) const {
         return {xx * v.x() + xy * v.y() + xz * v.z(), xy * v.x() + yy * v.y() + yz * v.z(),
                 xz * v.x() + yz * v.y() + zz * v.z()};
+    }
+    Xyz operator*(const Xyz& v) const {
+        return {xx * v.x + xy * v.y + xz * v.z, xy * v.x + yy * v.y + yz * v.z, xz * v.x + yz * v.y + zz * v.z};
     }
 };
 

@@ -65,4 +65,49 @@ inline Sym3 reflect(const Sym3& s, const Plane* planes, unsigned mask) {
 // Number of planes in mask.
 inline int planeCount(unsigned mask) { return __builtin_popcount(mask); }
 
+// The same three operations for one image set of NP planes in plain doubles, for the
+// pair loops vectorised across neighbours (see Xyz): validity is returned as a flag
+// instead of an early exit, so every lane runs the same instructions.
+template <int NP>
+struct PlaneSet {
+    Xyz n[NP];
+    double d[NP];
+};
+
+template <int NP>
+inline bool image(const PlaneSet<NP>& s, const Xyz& xij, Xyz& xijImage, Xyz& shift) {
+    bool inFront = true;
+    shift = {0.0, 0.0, 0.0};
+    for (int k = 0; k < NP; ++k) {
+        const double dj = s.d[k] - xij.dot(s.n[k]);
+        inFront &= dj > 0.0;
+        shift = {shift.x - 2.0 * dj * s.n[k].x, shift.y - 2.0 * dj * s.n[k].y, shift.z - 2.0 * dj * s.n[k].z};
+    }
+    xijImage = {xij.x - shift.x, xij.y - shift.y, xij.z - shift.z};
+    return inFront;
+}
+
+template <int NP>
+inline Xyz reflect(Xyz v, const PlaneSet<NP>& s) {
+    for (int k = 0; k < NP; ++k) {
+        const double f = 2.0 * v.dot(s.n[k]);
+        v = {v.x - f * s.n[k].x, v.y - f * s.n[k].y, v.z - f * s.n[k].z};
+    }
+    return v;
+}
+
+// R s R = s - 2 (n u^T + u n^T) + 4 (n.u) n n^T with u = s n (s symmetric, |n| = 1).
+template <int NP>
+inline Sym3 reflect(Sym3 t, const PlaneSet<NP>& s) {
+    for (int k = 0; k < NP; ++k) {
+        const Xyz& n = s.n[k];
+        const Xyz u = t * n;
+        const double a = 4.0 * n.dot(u);
+        t = {t.xx - 4.0 * n.x * u.x + a * n.x * n.x, t.yy - 4.0 * n.y * u.y + a * n.y * n.y,
+             t.zz - 4.0 * n.z * u.z + a * n.z * n.z, t.xy - 2.0 * (n.x * u.y + u.x * n.y) + a * n.x * n.y,
+             t.xz - 2.0 * (n.x * u.z + u.x * n.z) + a * n.x * n.z, t.yz - 2.0 * (n.y * u.z + u.y * n.z) + a * n.y * n.z};
+    }
+    return t;
+}
+
 }  // namespace sabo::solver::mirror_wall

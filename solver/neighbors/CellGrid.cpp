@@ -31,6 +31,8 @@ void CellGrid::build(const std::vector<Vec3>& x, double cellSize) {
                                  " cells (limit " + std::to_string(maxCells) +
                                  "); particles have escaped the domain");
     nx_ = int(nx), ny_ = int(ny), nz_ = int(nz);
+    // A few ulps of the largest cell coordinate, with a wide margin.
+    slack_ = 1e-9 * double(1 + std::max({nx, ny, nz}));
 
     cellOf_.resize(n);
     forEachParticle(n, [&](std::size_t i) {
@@ -47,6 +49,10 @@ void CellGrid::build(const std::vector<Vec3>& x, double cellSize) {
     for (std::size_t i = 0; i < n; ++i) order_[cellStart_[cellOf_[i]]++] = std::uint32_t(i);
     for (std::size_t c = cellStart_.size() - 1; c > 0; --c) cellStart_[c] = cellStart_[c - 1];
     cellStart_[0] = 0;
+    sorted_.resize(3 * n);
+    forEachParticle(n, [&](std::size_t k) {
+        for (int a = 0; a < 3; ++a) sorted_[3 * k + a] = x[order_[k]][a];
+    });
 }
 
 }  // namespace sabo::solver

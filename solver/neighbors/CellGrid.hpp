@@ -38,38 +38,71 @@ public:
     template <class F>
     void forEachNear(const std::vector<Vec3>& x, const Vec3& p, double radius, F&& f) const {
         const double r2max = radius * radius;
-        const int cx = clampCell(p.x() - origin_.x(), nx_), cy = clampCell(p.y() - origin_.y(), ny_),
-                  cz = clampCell(p.z() - origin_.z(), nz_);
-        const int reach = static_cast<int>(std::ceil(radius * invCell_ - 1e-9));
-        const int x0 = cx > reach ? cx - reach : 0, x1 = cx + reach < nx_ ? cx + reach : nx_ - 1;
+        forEachCandidateRange(p, radius, [&](std::uint32_t b, std::uint32_t e) {
+            for (std::uint32_t k = b; k < e; ++k) {
+                const std::uint32_t j = order_[k];
+                const Vec3 d = p - x[j];
+                const double r2 = d.squaredNorm();
+                if (r2 < r2max) f(j, d, r2);
+            }
+        });
+    }
+
+    // f(b, e) for ranges [b, e) of order() (and of sortedPositions()) that together hold
+    // every particle within `radius` of p, plus some beyond it (the caller tests r).
+    // Each (y, z) row of cells is cut to the x-range the sphere covers at the row's
+    // nearest y-z distance, and rows beyond the radius are skipped: for cells of half
+    // the radius this visits ~40% fewer candidates than the full 5 x 5 x 5 block.
+    // Distances are taken in cell units with the same expression that binned the
+    // particles (clampCell), plus a slack above its rounding error (slack_), so rounding
+    // never drops a neighbour.
+    template <class F>
+    void forEachCandidateRange(const Vec3& p, double radius, F&& f) const {
+        const double tx = (p.x() - origin_.x()) * invCell_, ty = (p.y() - origin_.y()) * invCell_,
+                     tz = (p.z() - origin_.z()) * invCell_;
+        const double rc = radius * invCell_, rc2 = rc * rc, slack = slack_;
+        const int cy = clampCell(p.y() - origin_.y(), ny_), cz = clampCell(p.z() - origin_.z(), nz_);
+        const int reach = static_cast<int>(std::ceil(rc - 1e-9));
+        // Gap between coordinate t and cell k's slab [k, k+1), in cell units (0 inside).
+        auto gap = [slack](double t, int k) {
+            const double g = t < k ? k - t : (t > k + 1 ? t - (k + 1) : 0.0);
+            return g > slack ? g - slack : 0.0;
+        };
         for (int kz = (cz > reach ? cz - reach : 0); kz <= cz + reach && kz < nz_; ++kz) {
+            const double gz = gap(tz, kz), gz2 = gz * gz;
+            if (gz2 >= rc2) continue;
             for (int ky = (cy > reach ? cy - reach : 0); ky <= cy + reach && ky < ny_; ++ky) {
+                const double gy = gap(ty, ky), rest = rc2 - gz2 - gy * gy;
+                if (rest <= 0.0) continue;
+                const double w = std::sqrt(rest) + slack;
+                const int x0 = clampIndex(std::floor(tx - w), nx_), x1 = clampIndex(std::floor(tx + w), nx_);
                 const std::int64_t row = (std::int64_t(kz) * ny_ + ky) * nx_;
                 const std::uint32_t b = cellStart_[row + x0], e = cellStart_[row + x1 + 1];
-                for (std::uint32_t k = b; k < e; ++k) {
-                    const std::uint32_t j = order_[k];
-                    const Vec3 d = p - x[j];
-                    const double r2 = d.squaredNorm();
-                    if (r2 < r2max) f(j, d, r2);
-                }
+                if (b < e) f(b, e);
             }
         }
     }
 
+    // The positions of the last build in order() (3 doubles each): candidate ranges
+    // stream through them contiguously instead of gathering x[order()[k]].
+    const double* sortedPositions() const { return sorted_.data(); }
+
     static constexpr std::int64_t maxCells = 64'000'000;
 
 private:
-    int clampCell(double offset, int n) const {
-        const int c = static_cast<int>(std::floor(offset * invCell_));
-        return c < 0 ? 0 : (c >= n ? n - 1 : c);
+    int clampCell(double offset, int n) const { return clampIndex(std::floor(offset * invCell_), n); }
+    static int clampIndex(double c, int n) {  // c integral; clamped in double (no int overflow)
+        return c < 0.0 ? 0 : (c >= n ? n - 1 : static_cast<int>(c));
     }
 
     Vec3 origin_ = Vec3::Zero();
     double cell_ = 1.0, invCell_ = 1.0;
+    double slack_ = 1e-9;  // cell units; > the rounding of (x - origin) / cell over the grid
     int nx_ = 1, ny_ = 1, nz_ = 1;
     std::vector<std::uint32_t> cellStart_;  // size cellCount()+1, offsets into order_
     std::vector<std::uint32_t> order_;
     std::vector<std::uint32_t> cellOf_;     // scratch: cell of each particle
+    std::vector<double> sorted_;            // x[order_[k]], packed
 };
 
 // Runs f(i) for every particle index in [0, n), OpenMP-parallel (static schedule).

@@ -9,9 +9,9 @@
 
 namespace sabo::solver::density_diffusion {
 
-inline double pair(double delta, double h, double c0, double rhoi, double rhoj, double mj, const Vec3& xij,
-                   double r2, const Vec3& gradW) {
-    return delta * h * c0 * 2.0 * (rhoj - rhoi) * (-xij.dot(gradW)) / (r2 + 0.01 * h * h) * mj / rhoj;
+// xg = x_ij . grad_i W_ij.
+inline double pair(double delta, double h, double c0, double rhoi, double rhoj, double mj, double xg, double r2) {
+    return delta * h * c0 * 2.0 * (rhoj - rhoi) * (-xg) / (r2 + 0.01 * h * h) * mj / rhoj;
 }
 
 }  // namespace sabo::solver::density_diffusion

@@ -13,4 +13,12 @@ inline Vec3 pair(double mj, double pOverRho2i, double pOverRho2j, const Sym3& sO
     return mj * ((sOverRho2i + sOverRho2j) * gradW - (pOverRho2i + pOverRho2j + piij) * gradW);
 }
 
+// The same for the vectorised pair loop.
+inline Xyz pair(double mj, double pOverRho2i, double pOverRho2j, const Sym3& sOverRho2i, const Sym3& sOverRho2j,
+                double piij, const Xyz& gradW) {
+    const Xyz sg = (sOverRho2i + sOverRho2j) * gradW;
+    const double q = pOverRho2i + pOverRho2j + piij;
+    return {mj * (sg.x - q * gradW.x), mj * (sg.y - q * gradW.y), mj * (sg.z - q * gradW.z)};
+}
+
 }  // namespace sabo::solver::momentum

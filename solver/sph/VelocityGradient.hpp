@@ -10,6 +10,19 @@ inline Mat3 pair(double mj, double rhoj, const Vec3& vji, const Vec3& gradW) {
     return (mj / rhoj) * (vji * gradW.transpose());
 }
 
+// The same for the vectorised pair loop: the 9 entries, row-major (L_ab at [3a + b]).
+struct Tensor9 {
+    double e[9];
+};
+inline Tensor9 pair(double mj, double rhoj, const Xyz& vji, const Xyz& gradW) {
+    const double vol = mj / rhoj;
+    const double a[3] = {vol * vji.x, vol * vji.y, vol * vji.z}, g[3] = {gradW.x, gradW.y, gradW.z};
+    Tensor9 t;
+    for (int r = 0; r < 3; ++r)
+        for (int c = 0; c < 3; ++c) t.e[3 * r + c] = a[r] * g[c];
+    return t;
+}
+
 inline Sym3 strainRate(const Mat3& L) { return Sym3::fromMatrix(L); }
 inline Mat3 spin(const Mat3& L) { return 0.5 * (L - L.transpose()); }
 

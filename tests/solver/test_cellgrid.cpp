@@ -69,3 +69,38 @@ TEST_CASE("cell grid reports a diverged particle", "[neighbors]") {
     std::vector<Vec3> far{{0, 0, 0}, {1e9, 1e9, 1e9}};
     CHECK_THROWS_AS(g.build(far, 0.1), std::runtime_error);
 }
+
+TEST_CASE("cell grid queries around arbitrary points match brute force", "[neighbors]") {
+    // Points inside, on cell faces and outside the particles' bounding box, radii that are
+    // not multiples of the cell (the row-range pruning must stay conservative), and a
+    // radius several cells wide (the coupling queries the fluid grid that way).
+    const auto x = randomCloud(3000, 3, 11u);
+    CellGrid grid;
+    const double cell = 0.1;
+    grid.build(x, cell);
+    std::mt19937 rng(5u);
+    std::uniform_real_distribution<double> u(-1.4, 1.4);
+    std::vector<Vec3> points;
+    for (int k = 0; k < 300; ++k) points.emplace_back(u(rng), u(rng), 1.5 * u(rng));
+    for (const Vec3& p : x) if (points.size() < 600) points.push_back(p);  // on particles
+    points.emplace_back(-1.0 + cell, 0.0, 0.0);  // near cell faces of the grid's origin
+    points.emplace_back(0.3, 0.0, 0.0);          // inside the dense clump
+    std::size_t mismatches = 0, pairs = 0;
+    for (const double radius : {0.05, 0.1, 0.137, 0.2, 0.35}) {
+        for (const Vec3& p : points) {
+            std::vector<std::uint32_t> found, brute;
+            grid.forEachNear(x, p, radius, [&](std::uint32_t j, const Vec3& d, double r2) {
+                found.push_back(j);
+                CHECK(r2 == d.squaredNorm());
+            });
+            for (std::uint32_t j = 0; j < x.size(); ++j)
+                if ((p - x[j]).squaredNorm() < radius * radius) brute.push_back(j);
+            std::sort(found.begin(), found.end());
+            pairs += brute.size();
+            if (found != brute) ++mismatches;
+        }
+    }
+    INFO(pairs << " brute-force pairs");
+    CHECK(mismatches == 0);
+    CHECK(pairs > 10 * points.size());
+}

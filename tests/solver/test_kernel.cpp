@@ -101,3 +101,18 @@ TEST_CASE("kernel rejects a bad dimension or smoothing length", "[kernel]") {
     CHECK_THROWS_AS(Kernel(KernelType::CubicSpline, 4, 0.1), std::invalid_argument);
     CHECK_THROWS_AS(Kernel(KernelType::CubicSpline, 2, 0.0), std::invalid_argument);
 }
+
+TEST_CASE("gradient factor is dW/dr over r and vanishes at r = 0", "[kernel]") {
+    // The neighbour lists store gradFactor; the pair passes form grad W = x_ij * factor.
+    for (auto type : {KernelType::CubicSpline, KernelType::WendlandC2})
+        for (int dim : {1, 2, 3}) {
+            const Kernel k(type, dim, 0.1);
+            CHECK(k.gradFactor(0.0) == 0.0);
+            for (double r = 0.005; r < 0.25; r += 0.01) {
+                CHECK(k.gradFactor(r) == Approx(k.dWdr(r) / r).epsilon(1e-14));
+                const Vec3 x(0.6 * r, -0.8 * r, 0.0);
+                CHECK((k.gradW(x, r) - x * (k.dWdr(r) / r)).norm() <= 1e-14 * std::abs(k.dWdr(r)));
+            }
+            CHECK(k.gradFactor(0.2) == 0.0);  // support ends at 2h
+        }
+}
