@@ -215,23 +215,16 @@ void Solver::buildNeighbourLists() {
         nbrGradFactor_.resize(n * nbrStride_);
         std::uint32_t most = 0;
         const auto count = static_cast<std::int64_t>(n);
-        const std::uint32_t* order = grid_.order().data();
-        const double *xs = grid_.sortedPositions(), *X = P.x.data()->data();
+        const double* X = P.x.data()->data();
 #pragma omp parallel for schedule(dynamic, 512) reduction(max : most) if (count >= parallelMinParticles)
         for (std::int64_t i = 0; i < count; ++i) {
             std::uint32_t* mine = nbr_.data() + std::size_t(i) * nbrStride_;
             const std::uint32_t last = nbrStride_ - 1;
             const Vec3& xi = P.x[std::size_t(i)];
-            // Branch-free compaction: every candidate is written, only neighbours advance
-            // c (a branch on r < R mispredicts for a third of the candidates). Overflowing
-            // lists pile onto the last slot and are redone with a larger stride below.
+            // Overflowing lists are redone with a larger stride below.
             std::uint32_t c = 0;
             grid_.forEachCandidateRange(xi, R, [&](std::uint32_t b, std::uint32_t e) {
-                for (std::uint32_t k = b; k < e; ++k) {
-                    const double dx = xi.x() - xs[3 * k], dy = xi.y() - xs[3 * k + 1], dz = xi.z() - xs[3 * k + 2];
-                    mine[std::min(c, last)] = order[k];
-                    c += (dx * dx + dy * dy + dz * dz < R2) ? 1u : 0u;
-                }
+                c = grid_.collectWithin(xi, R2, b, e, mine, c, last);
             });
             nbrCount_[i] = c;
             most = std::max(most, c);

@@ -1,8 +1,12 @@
 #include "solver/neighbors/CellGrid.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 #include <string>
+#if defined(__AVX512F__) && defined(__AVX512VL__)
+#include <immintrin.h>
+#endif
 
 namespace sabo::solver {
 
@@ -49,10 +53,55 @@ void CellGrid::build(const std::vector<Vec3>& x, double cellSize) {
     for (std::size_t i = 0; i < n; ++i) order_[cellStart_[cellOf_[i]]++] = std::uint32_t(i);
     for (std::size_t c = cellStart_.size() - 1; c > 0; --c) cellStart_[c] = cellStart_[c - 1];
     cellStart_[0] = 0;
-    sorted_.resize(3 * n);
+    sortedX_.resize(n);
+    sortedY_.resize(n);
+    sortedZ_.resize(n);
     forEachParticle(n, [&](std::size_t k) {
-        for (int a = 0; a < 3; ++a) sorted_[3 * k + a] = x[order_[k]][a];
+        const Vec3& p = x[order_[k]];
+        sortedX_[k] = p.x(), sortedY_[k] = p.y(), sortedZ_[k] = p.z();
     });
+}
+
+namespace {
+// a b + c rounded once where the CPU has FMA (as the vector path), else twice (as the
+// compiler would): the same formula on every path of one build.
+inline double mulAdd(double a, double b, double c) {
+#if defined(__FMA__)
+    return std::fma(a, b, c);
+#else
+    return a * b + c;
+#endif
+}
+}  // namespace
+
+std::uint32_t CellGrid::collectWithin(const Vec3& p, double r2max, std::uint32_t b, std::uint32_t e,
+                                      std::uint32_t* list, std::uint32_t c, std::uint32_t last) const {
+    const double *sx = sortedX_.data(), *sy = sortedY_.data(), *sz = sortedZ_.data();
+    std::uint32_t k = b;
+#if defined(__AVX512F__) && defined(__AVX512VL__) && defined(__FMA__)
+    // Compress-store the indices of the candidates within reach, 8 at a time, while the
+    // list has room for all 8.
+    const __m512d px = _mm512_set1_pd(p.x()), py = _mm512_set1_pd(p.y()), pz = _mm512_set1_pd(p.z());
+    const __m512d r2v = _mm512_set1_pd(r2max);
+    for (; k + 8 <= e && c + 8 <= last + 1; k += 8) {
+        const __m512d dx = _mm512_sub_pd(px, _mm512_loadu_pd(sx + k));
+        const __m512d dy = _mm512_sub_pd(py, _mm512_loadu_pd(sy + k));
+        const __m512d dz = _mm512_sub_pd(pz, _mm512_loadu_pd(sz + k));
+        const __m512d r2 = _mm512_fmadd_pd(dx, dx, _mm512_fmadd_pd(dy, dy, _mm512_mul_pd(dz, dz)));
+        const __mmask8 within = _mm512_cmp_pd_mask(r2, r2v, _CMP_LT_OQ);
+        const __m256i idx = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(order_.data() + k));
+        _mm256_mask_compressstoreu_epi32(list + c, within, idx);
+        c += std::uint32_t(__builtin_popcount(within));
+    }
+#endif
+    // Branch-free: every candidate is written, only those within reach advance c (a branch
+    // on r mispredicts for a third of them); overflow piles onto list[last].
+    for (; k < e; ++k) {
+        const double dx = p.x() - sx[k], dy = p.y() - sy[k], dz = p.z() - sz[k];
+        list[std::min(c, last)] = order_[k];
+        c += mulAdd(dx, dx, mulAdd(dy, dy, dz * dz)) < r2max ? 1u : 0u;
+    }
+    return c;
 }
 
 }  // namespace sabo::solver

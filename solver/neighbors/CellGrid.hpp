@@ -48,7 +48,7 @@ public:
         });
     }
 
-    // f(b, e) for ranges [b, e) of order() (and of sortedPositions()) that together hold
+    // f(b, e) for ranges [b, e) of order() (for collectWithin) that together hold
     // every particle within `radius` of p, plus some beyond it (the caller tests r).
     // Each (y, z) row of cells is cut to the x-range the sphere covers at the row's
     // nearest y-z distance, and rows beyond the radius are skipped: for cells of half
@@ -83,9 +83,13 @@ public:
         }
     }
 
-    // The positions of the last build in order() (3 doubles each): candidate ranges
-    // stream through them contiguously instead of gathering x[order()[k]].
-    const double* sortedPositions() const { return sorted_.data(); }
+    // Writes the particles k in [b, e) of order() within sqrt(r2max) of p to list[c], list[c+1],
+    // ... (never past list[last]) and returns the new count, which exceeds last + 1 when
+    // the list overflowed. Reads the positions of the last build from a cell-sorted copy
+    // (contiguous, 8 candidates per step with AVX-512, branch-free otherwise).
+    // r^2 = fma(dx, dx, fma(dy, dy, dz dz)) on every path, so j lists i iff i lists j.
+    std::uint32_t collectWithin(const Vec3& p, double r2max, std::uint32_t b, std::uint32_t e, std::uint32_t* list,
+                                std::uint32_t c, std::uint32_t last) const;
 
     static constexpr std::int64_t maxCells = 64'000'000;
 
@@ -102,7 +106,7 @@ private:
     std::vector<std::uint32_t> cellStart_;  // size cellCount()+1, offsets into order_
     std::vector<std::uint32_t> order_;
     std::vector<std::uint32_t> cellOf_;     // scratch: cell of each particle
-    std::vector<double> sorted_;            // x[order_[k]], packed
+    std::vector<double> sortedX_, sortedY_, sortedZ_;  // x[order_[k]] by component
 };
 
 // Runs f(i) for every particle index in [0, n), OpenMP-parallel (static schedule).

@@ -19,7 +19,7 @@ void compareWithEigenForms(const Plane* planes, std::mt19937& rng) {
     for (int trial = 0; trial < 500; ++trial) {
         const Vec3 xij(u(rng), u(rng), u(rng)), v(u(rng), u(rng), u(rng));
         const Sym3 s{u(rng), u(rng), u(rng), u(rng), u(rng), u(rng)};
-        Vec3 xi, shift;
+        Vec3 xi = Vec3::Zero(), shift = Vec3::Zero();  // image() leaves them unset behind a plane
         const bool expected = image(planes, mask, xij, xi, shift);
         Xyz xim, shiftXyz;
         REQUIRE(image(set, Xyz{xij.x(), xij.y(), xij.z()}, xim, shiftXyz) == expected);
