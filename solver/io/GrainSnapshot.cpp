@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include "solver/io/Hdf5.hpp"
+#include "solver/io/SnapshotHeader.hpp"
 
 namespace sabo::solver::io {
 namespace {
@@ -22,10 +23,7 @@ void writeGrainSnapshot(const std::filesystem::path& file, const dem::Grains& G,
     hdf5::File f = hdf5::File::create(file);
     const hdf5::Group& g = f.root();
     const std::size_t n = G.size();
-    g.setAttribute("time", time);
-    g.setAttribute("step", step);
-    g.setAttribute("dimension", std::int64_t(dim));
-    g.setAttribute("materials", joinNames(materialNames));
+    writeSnapshotHeader(g, {time, step, dim, materialNames});
     g.write("position", reinterpret_cast<const double*>(G.x.data()), {n, 3});
     g.write("velocity", toFloat3(G.v).data(), {n, 3});
     g.write("angular_velocity", toFloat3(G.w).data(), {n, 3});
@@ -43,10 +41,11 @@ GrainSnapshot readGrainSnapshot(const std::filesystem::path& file) {
     const hdf5::File f = hdf5::File::openReadOnly(file);
     const hdf5::Group& g = f.root();
     GrainSnapshot s;
-    s.time = g.doubleAttribute("time");
-    s.step = g.intAttribute("step");
-    s.dim = static_cast<int>(g.intAttribute("dimension"));
-    s.materialNames = splitNames(g.stringAttribute("materials"));
+    const SnapshotHeader h = readSnapshotHeader(g);
+    s.time = h.time;
+    s.step = h.step;
+    s.dim = h.dim;
+    s.materialNames = h.materialNames;
     const std::size_t n = g.shape("position").rows;
     dem::Grains& G = s.grains;
     auto vec3 = [&](const char* name, std::vector<Vec3>& out) {

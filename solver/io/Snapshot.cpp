@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "solver/io/Hdf5.hpp"
+#include "solver/io/SnapshotHeader.hpp"
 
 namespace sabo::solver::io {
 namespace {
@@ -41,10 +42,7 @@ void writeSnapshot(const std::filesystem::path& file, const Particles& p, double
     hdf5::File f = hdf5::File::create(file);
     const hdf5::Group& g = f.root();
     const std::size_t n = p.size();
-    g.setAttribute("time", time);
-    g.setAttribute("step", step);
-    g.setAttribute("dimension", std::int64_t(dim));
-    g.setAttribute("materials", joinNames(materialNames));
+    writeSnapshotHeader(g, {time, step, dim, materialNames});
     g.write("position", reinterpret_cast<const double*>(p.x.data()), {n, 3});
     g.write("velocity", toFloat3(p.v).data(), {n, 3});
     g.write("density", toFloat(p.rho));
@@ -62,10 +60,11 @@ Snapshot readSnapshot(const std::filesystem::path& file) {
     const hdf5::File f = hdf5::File::openReadOnly(file);
     const hdf5::Group& g = f.root();
     Snapshot s;
-    s.time = g.doubleAttribute("time");
-    s.step = g.intAttribute("step");
-    s.dim = static_cast<int>(g.intAttribute("dimension"));
-    s.materialNames = splitNames(g.stringAttribute("materials"));
+    const SnapshotHeader h = readSnapshotHeader(g);
+    s.time = h.time;
+    s.step = h.step;
+    s.dim = h.dim;
+    s.materialNames = h.materialNames;
     const std::size_t n = g.shape("position").rows;
     Particles& P = s.particles;
     P.x.resize(n);
