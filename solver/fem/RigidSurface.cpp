@@ -20,30 +20,23 @@ RigidSurface::RigidSurface(TriangleSurface surface, double queryRadius, const st
     mesh_.validate(where);
     if (!(queryRadius > 0.0)) throw InputError(fmt::format("{}: query radius must be > 0", where));
     const std::size_t nt = mesh_.triangles.size();
-    faceNormal_.resize(nt);
+    bound_.resize(nt);
     area_.resize(nt);
     maxEdge_.resize(nt);
     Vec3 lo = Vec3::Constant(std::numeric_limits<double>::max()), hi = -lo;
     for (std::size_t t = 0; t < nt; ++t) {
         const auto& tri = mesh_.triangles[t];
         const Vec3 &a = mesh_.nodes[tri[0]], &b = mesh_.nodes[tri[1]], &c = mesh_.nodes[tri[2]];
-        const Vec3 n = (b - a).cross(c - a);
-        faceNormal_[t] = n.normalized();
+        const Vec3 n = (b - a).cross(c - a), normal = n.normalized(), centre = (a + b + c) / 3.0;
+        const double reach = std::max({(a - centre).norm(), (b - centre).norm(), (c - centre).norm()});
+        bound_[t] = {normal, normal.dot(a), centre,
+                     std::nextafter(static_cast<float>(reach), std::numeric_limits<float>::infinity()), mesh_.part[t]};
         area_[t] = 0.5 * n.norm();
         maxEdge_[t] = std::max({(b - a).norm(), (c - b).norm(), (a - c).norm()});
         lo = lo.cwiseMin(a).cwiseMin(b).cwiseMin(c);
         hi = hi.cwiseMax(a).cwiseMax(b).cwiseMax(c);
     }
     if (nt == 0) lo = hi = Vec3::Zero();
-    bound_.resize(nt);
-    for (std::size_t t = 0; t < nt; ++t) {
-        const auto& tri = mesh_.triangles[t];
-        const Vec3 &a = mesh_.nodes[tri[0]], &b = mesh_.nodes[tri[1]], &c = mesh_.nodes[tri[2]];
-        const Vec3 centre = (a + b + c) / 3.0;
-        const double reach = std::max({(a - centre).norm(), (b - centre).norm(), (c - centre).norm()});
-        bound_[t] = {faceNormal_[t], faceNormal_[t].dot(a), centre,
-                     std::nextafter(static_cast<float>(reach), std::numeric_limits<float>::infinity()), mesh_.part[t]};
-    }
     buildPseudoNormals();
     lo.array() -= queryRadius;
     hi.array() += queryRadius;
@@ -91,7 +84,7 @@ bool RigidSurface::hitTriangle(const Vec3& p, int t, double radius, SurfaceHit& 
     if (!(dist < radius)) return false;
     out.triangle = t;
     out.part = mesh_.part[t];
-    const Vec3* pseudo = &faceNormal_[t];
+    const Vec3* pseudo = &bound_[t].normal;
     switch (cp.feature) {
         case TriangleFeature::Face: break;
         case TriangleFeature::EdgeAB: pseudo = &edgeNormal_[3 * t]; break;
@@ -121,10 +114,10 @@ void RigidSurface::buildPseudoNormals() {
             const int u = tri[k], v = tri[(k + 1) % 3], w = tri[(k + 2) % 3];
             // try_emplace with an explicit zero: a default-constructed Eigen vector is
             // uninitialised, and garbage here flips the sign of edge contacts.
-            edgeSum.try_emplace(key(u, v), Vec3::Zero()).first->second += faceNormal_[t];
+            edgeSum.try_emplace(key(u, v), Vec3::Zero()).first->second += bound_[t].normal;
             const Vec3 e1 = (mesh_.nodes[v] - mesh_.nodes[u]).normalized();
             const Vec3 e2 = (mesh_.nodes[w] - mesh_.nodes[u]).normalized();
-            vertexNormal_[u] += std::acos(std::clamp(e1.dot(e2), -1.0, 1.0)) * faceNormal_[t];
+            vertexNormal_[u] += std::acos(std::clamp(e1.dot(e2), -1.0, 1.0)) * bound_[t].normal;
         }
     }
     edgeNormal_.resize(3 * nt);

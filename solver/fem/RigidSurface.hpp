@@ -74,14 +74,13 @@ private:
 
     TriangleSurface mesh_;
     struct Bound {          // what the query's cheap rejection reads, one cache line per triangle
-        Vec3 normal;        // unit face normal
+        Vec3 normal;        // unit face normal (also the pseudo-normal of the face)
         double offset;      // normal . (a vertex): the plane is normal . x = offset
         Vec3 centre;        // centroid
         float reach;        // largest centroid-vertex distance, rounded up
         std::int32_t part;
     };
     std::vector<Bound> bound_;
-    std::vector<Vec3> faceNormal_;
     std::vector<Vec3> edgeNormal_;    // 3 per triangle (ab, bc, ca): sum of adjacent face normals
     std::vector<Vec3> vertexNormal_;  // per node: angle-weighted sum of incident face normals
     std::vector<double> area_, maxEdge_;
