@@ -194,8 +194,9 @@ int simulate(const CaseFile& cf, const SimulateOptions& o) {
         for (std::size_t k = 0; k < grains.size(); ++k) row.momentum += grains.m[k] * grains.v[k];
         if (flow) row.extras = flow->sample(solver.particles());
         if (hazard) hazard->sample(solver.particles());
-        for (const Vec3& v : solver.particles().v)
-            if (v.norm() > maxSpeed) maxSpeed = v.norm(), maxSpeedAt = s.time;
+        double fastest = 0.0;
+        for (const Vec3& v : solver.particles().v) fastest = std::max(fastest, v.squaredNorm());
+        if ((fastest = std::sqrt(fastest)) > maxSpeed) maxSpeed = fastest, maxSpeedAt = s.time;
         if (!machWarned && maxSpeed > 0.1 * c0Min) {
             machWarned = true;
             spdlog::warn("simulate: at t = {:.4g} s a particle moves at {:.3g} m/s, Mach {:.3f} > 0.1 for c0 = {:.4g} m/s: "
