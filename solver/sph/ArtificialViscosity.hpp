@@ -8,17 +8,12 @@
 
 namespace sabo::solver::artificial_viscosity {
 
-// vx = v_ij . x_ij (the form the vectorised pair loop calls).
+// vx = v_ij . x_ij.
 inline double pi(double vx, double r2, double h, double ci, double cj, double rhoi, double rhoj, double alpha,
                  double beta) {
     if (vx >= 0.0) return 0.0;
     const double mu = h * vx / (r2 + 0.01 * h * h);
     return (-alpha * 0.5 * (ci + cj) * mu + beta * mu * mu) / (0.5 * (rhoi + rhoj));
-}
-
-inline double pi(const Vec3& vij, const Vec3& xij, double r2, double h, double ci, double cj, double rhoi,
-                 double rhoj, double alpha, double beta) {
-    return pi(vij.dot(xij), r2, h, ci, cj, rhoi, rhoj, alpha, beta);
 }
 
 }  // namespace sabo::solver::artificial_viscosity

@@ -5,7 +5,6 @@
 
 namespace sabo::solver::continuity {
 
-inline double pair(double mj, const Vec3& vij, const Vec3& gradW) { return mj * vij.dot(gradW); }
 inline double pair(double mj, const Xyz& vij, const Xyz& gradW) { return mj * vij.dot(gradW); }
 
 }  // namespace sabo::solver::continuity

@@ -8,12 +8,6 @@
 namespace sabo::solver::momentum {
 
 // sOverRho2 = s/rho^2 of each particle, pOverRho2 = p/rho^2; piij the artificial viscosity.
-inline Vec3 pair(double mj, double pOverRho2i, double pOverRho2j, const Sym3& sOverRho2i,
-                 const Sym3& sOverRho2j, double piij, const Vec3& gradW) {
-    return mj * ((sOverRho2i + sOverRho2j) * gradW - (pOverRho2i + pOverRho2j + piij) * gradW);
-}
-
-// The same for the vectorised pair loop.
 inline Xyz pair(double mj, double pOverRho2i, double pOverRho2j, const Sym3& sOverRho2i, const Sym3& sOverRho2j,
                 double piij, const Xyz& gradW) {
     const Xyz sg = (sOverRho2i + sOverRho2j) * gradW;

@@ -6,11 +6,8 @@
 
 namespace sabo::solver::velocity_gradient {
 
-inline Mat3 pair(double mj, double rhoj, const Vec3& vji, const Vec3& gradW) {
-    return (mj / rhoj) * (vji * gradW.transpose());
-}
-
-// The same for the vectorised pair loop: the 9 entries, row-major (L_ab at [3a + b]).
+// The 9 entries, row-major (L_ab at [3a + b]), in plain doubles the vectorised pair
+// loop can use.
 struct Tensor9 {
     double e[9];
 };
