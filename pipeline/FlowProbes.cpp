@@ -62,7 +62,8 @@ std::vector<std::string> FlowProbes::columns() const {
     return c;
 }
 
-std::vector<double> FlowProbes::sample(const solver::Particles& p, const solver::dem::Grains& g, double fastest) const {
+std::vector<double> FlowProbes::sample(const solver::Particles& p, const std::vector<double>& volume,
+                                       const solver::dem::Grains& g, double fastest) const {
     std::vector<double> out;
     out.push_back(fastest);
     if (thalweg_) {
@@ -83,8 +84,8 @@ std::vector<double> FlowProbes::sample(const solver::Particles& p, const solver:
         for (std::size_t i = 0; i < p.size(); ++i)
             if (std::hypot(p.x[i].x() - m.at.x, p.x[i].y() - m.at.y) <= radius_) {
                 slurry.centre.push_back({p.x[i].x(), p.x[i].y(), p.x[i].z()});
-                // The top of the particle's own cube of volume m / rho (as analyse).
-                slurry.radius.push_back(0.5 * std::cbrt(p.m[i] / p.rho[i]));
+                // The top of the particle's own cube (as analyse, from the snapshots' volume).
+                slurry.radius.push_back(0.5 * std::cbrt(volume[i]));
             }
         if (grains_)
             for (std::size_t k = first; k < g.size(); ++k)

@@ -24,9 +24,11 @@ public:
     FlowProbes(const TerrainRun& run, double monitorRadius, bool grainsSimulated);
 
     std::vector<std::string> columns() const;
-    // g: the run's grains (ignored without grainsSimulated); fastest: the largest particle
-    // speed (m/s), which the run computes once per row for its Mach check too.
-    std::vector<double> sample(const solver::Particles& p, const solver::dem::Grains& g, double fastest) const;
+    // volume: each particle's volume, m^3 (Solver::particleVolumes()); g: the run's grains
+    // (ignored without grainsSimulated); fastest: the largest particle speed (m/s), which
+    // the run computes once per row for its Mach check too.
+    std::vector<double> sample(const solver::Particles& p, const std::vector<double>& volume,
+                               const solver::dem::Grains& g, double fastest) const;
 
 private:
     struct Monitor {

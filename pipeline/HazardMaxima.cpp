@@ -24,13 +24,15 @@ Heightfield zerosOn(const Heightfield& dem) {
 HazardMaxima::HazardMaxima(Heightfield dem, Vec2 origin)
     : dem_(std::move(dem)), origin_(origin), depth_(zerosOn(dem_)), speed_(depth_), pressure_(depth_) {}
 
-void HazardMaxima::sample(const solver::Particles& p) {
+void HazardMaxima::sample(const solver::Particles& p, const std::vector<double>& volume) {
+    if (volume.size() != p.size())
+        throw std::logic_error(fmt::format("HazardMaxima: {} volumes for {} particles", volume.size(), p.size()));
     analysis::DepositParticles slurry;
     slurry.position.reserve(p.size());
     slurry.volume.reserve(p.size());
     for (std::size_t k = 0; k < p.size(); ++k) {
         slurry.position.push_back({p.x[k].x() + origin_.x, p.x[k].y() + origin_.y});
-        slurry.volume.push_back(p.m[k] / p.rho[k]);
+        slurry.volume.push_back(volume[k]);
     }
     const analysis::Deposit now = analysis::depositFromParticles(dem_, slurry);
     auto& d = depth_.values();
@@ -45,7 +47,7 @@ void HazardMaxima::sample(const solver::Particles& p) {
         if (i < 0 || j < 0 || i >= g.nx || j >= g.ny || !dem_.valid(i, j)) continue;
         const double v2 = p.v[k].squaredNorm();
         speed_.at(i, j) = std::max(speed_.at(i, j), static_cast<float>(std::sqrt(v2)));
-        pressure_.at(i, j) = std::max(pressure_.at(i, j), static_cast<float>(p.rho[k] * v2));
+        pressure_.at(i, j) = std::max(pressure_.at(i, j), static_cast<float>(p.m[k] / volume[k] * v2));
     }
 }
 

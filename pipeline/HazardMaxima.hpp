@@ -5,11 +5,11 @@
 // values"). Sampled with every probes.csv row, carried through checkpoints, written as
 // GeoTIFFs in the DEM's CRS at the end of the run.
 //
-// Flow depth is the slurry's volume per area (particle mass / density shared among the
-// four surrounding cell centres, as the deposit in analysis/Deposition.hpp), so a uniform
-// layer of particles gives its thickness, not the height of its highest particle.
-// Speed and pressure are the largest of the particles whose plan position falls in the
-// cell.
+// Flow depth is the slurry's volume per area (each particle's volume, Solver::
+// particleVolumes(), shared among the four surrounding cell centres, as the deposit in
+// analysis/Deposition.hpp), so a uniform layer of particles gives its thickness, not the
+// height of its highest particle. Speed and pressure are the largest of the particles
+// whose plan position falls in the cell; the pressure's density is mass / that volume.
 #include "solver/core/Particles.hpp"
 #include "terrain/Heightfield.hpp"
 
@@ -25,7 +25,8 @@ public:
     // solver's local origin (x_crs = x_local + origin).
     HazardMaxima(Heightfield dem, Vec2 origin);
 
-    void sample(const solver::Particles& slurry);
+    // volume: each particle's volume, m^3 (Solver::particleVolumes()).
+    void sample(const solver::Particles& slurry, const std::vector<double>& volume);
 
     // NaN off the terrain, 0 where nothing passed.
     const Heightfield& maxFlowDepth() const { return depth_; }  // m

@@ -133,7 +133,7 @@ int simulate(const CaseFile& cf, const SimulateOptions& o) {
     std::optional<io::GrainSnapshotSeries> grainSeries;  // same index and times as `series`
     if (hasGrains) grainSeries.emplace(dir, sc.grains.materialNames());
     auto writeSnapshot = [&](double t, std::int64_t step) {
-        series.write(solver.particles(), t, step);
+        series.write(solver.particles(), t, step, solver.particleVolumes());
         if (grainSeries) grainSeries->write(grains, t, step);
     };
     std::vector<solver::TriangleSurface> walls;
@@ -203,13 +203,14 @@ int simulate(const CaseFile& cf, const SimulateOptions& o) {
         double fastest = 0.0;
         for (const Vec3& v : solver.particles().v) fastest = std::max(fastest, v.squaredNorm());
         fastest = std::sqrt(fastest);
-        if (flow) row.extras = flow->sample(solver.particles(), grains, fastest);
+        const std::vector<double> volume = solver.particleVolumes();
+        if (flow) row.extras = flow->sample(solver.particles(), volume, grains, fastest);
         if (rest) {
             const double moving = rest->movingFraction(solver.particles(), grains);
             row.extras.push_back(moving);
             atRest = rest->update(s.time, moving);
         }
-        if (hazard) hazard->sample(solver.particles());
+        if (hazard) hazard->sample(solver.particles(), volume);
         if (fastest > maxSpeed) maxSpeed = fastest, maxSpeedAt = s.time;
         if (!machWarned && maxSpeed > 0.1 * c0Min) {
             machWarned = true;

@@ -75,7 +75,8 @@ std::vector<ParamSpec> simulateParameters() {
                 "particle's density as at least the density where its material's EOS reaches p_cut (rho0 for p_cut = "
                 "0): a particle thinned below it by separating from the bulk (continuity keeps its gap) would push "
                 "with 1/rho^2 times its stress and lose its sound speed; the continuity density itself is unchanged "
-                "(solver/sph/DensityFloor.hpp). false: the plain scheme (the validation cases are measured with it)."},
+                "(solver/sph/DensityFloor.hpp). The outputs' particle volumes (snapshot field volume, flow depths, "
+                "hazard maps, deposits) are m / that density too. false: the plain scheme (the validation cases are measured with it)."},
         {.key = "simulate.reorder_interval", .type = T::Integer, .defaultValue = (long long)c.reorder_interval,
          .min = 1, .max = 1e9, .doc = "Steps between cell-order sorts of the particle arrays (speed only)."},
         {.key = "simulate.contact.penalty_alpha", .type = T::Number, .defaultValue = c.contact.penalty_alpha,

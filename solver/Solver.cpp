@@ -67,6 +67,12 @@ int Solver::addWalls(TriangleSurface surface, const std::string& where) {
     return offset;
 }
 
+std::vector<double> Solver::particleVolumes() const {
+    std::vector<double> v(particles_.size());
+    for (std::size_t i = 0; i < v.size(); ++i) v[i] = particles_.m[i] / pairDensity(i);
+    return v;
+}
+
 void Solver::prepare() {
     const std::size_t n = particles_.size();
     for (std::size_t i = 0; i < n; ++i) {

@@ -55,6 +55,12 @@ public:
     const SolverConfig& config() const { return config_; }
     const std::vector<MaterialParams>& materials() const { return materials_; }
     const Kernel& kernel() const { return kernel_; }
+    // Each particle's volume m / rho_pair, m^3 (after initialize() or resume()): the volume
+    // it stands for in the pair terms, so the outputs (flow depth, deposits, snapshots'
+    // "volume") count a thinned particle of the density floor (DensityFloor.hpp) as the
+    // liquid it is, not as m / rho -- 33 times its liquid volume at 0.03 rho0, which made
+    // the Yohutagawa flow-depth map report a 4,410 m depth.
+    std::vector<double> particleVolumes() const;
 
     // Adds rigid walls; their parts are appended to partNames(). Returns the global index
     // of the surface's first part. Call before initialize().

@@ -16,7 +16,7 @@ Spheres spheresNear(const Frame& f, Vec2 at, double radius) {
     for (std::size_t k = 0; k < f.size(); ++k)
         if (norm(f.plan[k] - at) <= radius) {
             s.centre.push_back({f.plan[k].x, f.plan[k].y, f.z[k]});
-            // SPH particles: the top of a particle's own cube of volume m / rho.
+            // SPH particles: the top of a particle's own cube of its snapshot volume.
             s.radius.push_back(f.radius[k] > 0 ? f.radius[k] : 0.5 * std::cbrt(f.volume[k]));
         }
     return s;

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <fstream>
+#include <stdexcept>
 #include <sstream>
 
 #include "solver/io/Hdf5.hpp"
@@ -29,6 +30,7 @@ constexpr XdmfField kFields[] = {
     {"deviatoric_stress", "Tensor6", "Float", 4, 6}, {"plastic_strain", "Scalar", "Float", 4, 1},
     {"mass", "Scalar", "Float", 8, 1},        {"contact_force", "Vector", "Float", 4, 3},
     {"material", "Scalar", "Int", 4, 1},      {"id", "Scalar", "Int", 8, 1},
+    {"volume", "Scalar", "Float", 8, 1},
 };
 
 std::filesystem::path particleFile(std::size_t index) {
@@ -38,10 +40,12 @@ std::filesystem::path particleFile(std::size_t index) {
 }  // namespace
 
 void writeSnapshot(const std::filesystem::path& file, const Particles& p, double time, std::int64_t step, int dim,
-                   const std::vector<std::string>& materialNames) {
+                   const std::vector<std::string>& materialNames, const std::vector<double>& volume) {
     hdf5::File f = hdf5::File::create(file);
     const hdf5::Group& g = f.root();
     const std::size_t n = p.size();
+    if (!volume.empty() && volume.size() != n)
+        throw std::logic_error(fmt::format("writeSnapshot: {} volumes for {} particles", volume.size(), n));
     writeSnapshotHeader(g, {time, step, dim, materialNames});
     g.write("position", reinterpret_cast<const double*>(p.x.data()), {n, 3});
     g.write("velocity", toFloat3(p.v).data(), {n, 3});
@@ -53,6 +57,13 @@ void writeSnapshot(const std::filesystem::path& file, const Particles& p, double
     g.write("contact_force", toFloat3(p.fc).data(), {n, 3});
     g.write("material", p.material);
     g.write("id", p.id);
+    if (volume.empty()) {
+        std::vector<double> v(n);
+        for (std::size_t i = 0; i < n; ++i) v[i] = p.m[i] / p.rho[i];
+        g.write("volume", v);
+    } else {
+        g.write("volume", volume);
+    }
     f.close();
 }
 
@@ -96,6 +107,12 @@ Snapshot readSnapshot(const std::filesystem::path& file) {
     g.read("material", P.material.data(), {n, 0});
     P.id.resize(n);
     g.read("id", P.id.data(), {n, 0});
+    if (g.exists("volume")) {
+        scalar("volume", s.volume);
+    } else {
+        s.volume.resize(n);
+        for (std::size_t i = 0; i < n; ++i) s.volume[i] = P.m[i] / P.rho[i];
+    }
     P.a.assign(n, Vec3::Zero());
     P.drho.assign(n, 0.0);
     P.muEff.assign(n, 0.0);
@@ -118,9 +135,9 @@ void SnapshotSeries::resumeAfter(std::size_t count) {
     writeXdmf(xdmfFile(), list_);
 }
 
-void SnapshotSeries::write(const Particles& p, double time, std::int64_t step) {
+void SnapshotSeries::write(const Particles& p, double time, std::int64_t step, const std::vector<double>& volume) {
     const auto rel = fileName(list_.size());
-    writeSnapshot(dir_ / rel, p, time, step, dim_, materialNames_);
+    writeSnapshot(dir_ / rel, p, time, step, dim_, materialNames_, volume);
     list_.push_back({rel, time, step, p.size()});
     writeXdmf(xdmfFile(), list_);
 }

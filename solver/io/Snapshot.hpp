@@ -28,8 +28,10 @@
 
 namespace sabo::solver::io {
 
+// `volume`: each particle's volume (m^3), Solver::particleVolumes() (m / rho with the density
+// floor of solver/sph/DensityFloor.hpp); empty writes m / rho.
 void writeSnapshot(const std::filesystem::path& file, const Particles& p, double time, std::int64_t step, int dim,
-                   const std::vector<std::string>& materialNames);
+                   const std::vector<std::string>& materialNames, const std::vector<double>& volume = {});
 
 struct Snapshot {
     double time = 0.0;
@@ -38,6 +40,8 @@ struct Snapshot {
     std::vector<std::string> materialNames;
     // x, v, rho, p, s, epsp, m, fc, material, id filled; a, drho, muEff zero.
     Particles particles;
+    // The "volume" field, m^3 (m / rho for snapshots written before it existed).
+    std::vector<double> volume;
 };
 Snapshot readSnapshot(const std::filesystem::path& file);
 
@@ -54,7 +58,7 @@ public:
     // their files) and deletes later ones (written after the checkpoint we resume from).
     void resumeAfter(std::size_t count);
 
-    void write(const Particles& p, double time, std::int64_t step);
+    void write(const Particles& p, double time, std::int64_t step, const std::vector<double>& volume = {});
     const std::vector<SnapshotInfo>& snapshots() const { return list_; }
     std::filesystem::path xdmfFile() const { return dir_ / "particles.xdmf"; }
 

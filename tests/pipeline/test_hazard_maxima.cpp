@@ -24,6 +24,15 @@ solver::Particles layer(double x0, double x1, double y0, double y1, double thick
             for (double x = x0 + 0.5 * L0; x < x1; x += L0) p.add({x, y, z}, v, kRho * L0 * L0 * L0, kRho, 0);
     return p;
 }
+
+// The volumes Solver::particleVolumes() gives these unthinned particles: m / rho.
+std::vector<double> volumes(const solver::Particles& p) {
+    std::vector<double> v;
+    for (std::size_t k = 0; k < p.size(); ++k) v.push_back(p.m[k] / p.rho[k]);
+    return v;
+}
+
+void sample(HazardMaxima& h, const solver::Particles& p) { h.sample(p, volumes(p)); }
 }  // namespace
 
 TEST_CASE("hazard maxima: a layer gives its thickness and speed, maxima keep the largest instant", "[hazard]") {
@@ -33,8 +42,8 @@ TEST_CASE("hazard maxima: a layer gives its thickness and speed, maxima keep the
     HazardMaxima h(dem, {500000.0, 3000000.0});
 
     // A 2 m layer moving at 3 m/s over x in [5, 15], then a 1 m layer at 5 m/s over x in [10, 25].
-    h.sample(layer(5, 15, 5, 25, 2.0, 0.5, {3, 0, 0}));
-    h.sample(layer(10, 25, 5, 25, 1.0, 0.5, {0, 4, 3}));
+    sample(h, layer(5, 15, 5, 25, 2.0, 0.5, {3, 0, 0}));
+    sample(h, layer(10, 25, 5, 25, 1.0, 0.5, {0, 4, 3}));
     auto cellAt = [&](double xl, double yl) {  // (i, j) of the cell holding local (xl, yl)
         return std::pair<int, int>{int(std::floor(xl)), int(std::floor(30.0 - yl))};
     };
@@ -55,7 +64,7 @@ TEST_CASE("hazard maxima: a layer gives its thickness and speed, maxima keep the
 
     // Volume: the depth map of one sample integrates to the layer's volume.
     HazardMaxima one(dem, {500000.0, 3000000.0});
-    one.sample(layer(5, 15, 5, 25, 2.0, 0.5, {3, 0, 0}));
+    sample(one, layer(5, 15, 5, 25, 2.0, 0.5, {3, 0, 0}));
     double volume = 0;
     for (float d : one.maxFlowDepth().values()) volume += d;  // cell area 1 m2
     CHECK(volume == Approx(10.0 * 20.0 * 2.0).epsilon(1e-9));
@@ -66,7 +75,7 @@ TEST_CASE("hazard maxima: off-terrain cells stay nodata; state round trip and Ge
     Heightfield dem = test::functionDem(g, [](double x, double) { return 0.1 * x; }, Crs::fromUserInput("EPSG:32652"));
     for (int j = 0; j < 20; ++j) dem.at(19, j) = NAN;  // an eastern nodata column
     HazardMaxima h(dem, {0.0, 0.0});
-    h.sample(layer(12, 20, 2, 18, 1.0, 0.5, {2, 0, 0}));  // reaches into the nodata column
+    sample(h, layer(12, 20, 2, 18, 1.0, 0.5, {2, 0, 0}));  // reaches into the nodata column
     CHECK(std::isnan(h.maxFlowDepth().at(19, 10)));
     CHECK(std::isnan(h.maxSpeed().at(19, 10)));
     CHECK(h.maxSpeed().at(15, 10) == Approx(2.0));

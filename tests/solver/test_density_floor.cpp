@@ -42,6 +42,7 @@ solver::SolverConfig gravityFree(double L0, bool floor) {
 struct Expansion {
     std::map<std::int64_t, double> rho0, predicted, final;  // by id
     double massBefore = 0, massAfter = 0, minRho = 1e300;
+    double volumeAfter = 0;  // sum of Solver::particleVolumes() at the end, m^3
 };
 
 // 5 x 5 x 5 block, L0 0.1 m, expanding at rate e until the spacing exceeds 2h.
@@ -73,6 +74,7 @@ Expansion expand(bool floor) {
         out.final[P.id[i]] = P.rho[i];
         out.massAfter += P.m[i];
     }
+    for (double v : s.particleVolumes()) out.volumeAfter += v;
     return out;
 }
 }  // namespace
@@ -112,6 +114,16 @@ TEST_CASE("density floor: separating particles follow the plain continuity schem
     }
     CHECK(floored.massAfter == floored.massBefore);
     CHECK(plain.massAfter == plain.massBefore);
+
+    // The outputs' volumes (flow depth, deposits, snapshots): with the floor every separated
+    // particle counts as the liquid it is, m / rho_cut = m / rho0 here (p_cut = 0), so the
+    // block keeps its liquid volume; m / rho would count the gaps between the particles as
+    // slurry (the 4,410 m flow depth of the Yohutagawa map).
+    const double liquid = floored.massAfter / water().rho0;
+    std::cout << "density floor: volume of the separated block " << floored.volumeAfter << " m3 with the floor, "
+              << plain.volumeAfter << " m3 as m / rho (liquid " << liquid << " m3)\n";
+    CHECK(floored.volumeAfter == Approx(liquid).epsilon(1e-12));
+    CHECK(plain.volumeAfter > 2.0 * liquid);
 }
 
 namespace {

@@ -136,6 +136,17 @@ TEST_CASE("io: snapshot round trip", "[io]") {
                        a.xy == double(float(b.xy)) && a.xz == double(float(b.xz)) && a.yz == double(float(b.yz));
     }
     CHECK(floatsExact);
+    // Without volumes the "volume" field is m / rho; given, it is written as given (double).
+    REQUIRE(s.volume.size() == p.size());
+    bool plain = true;
+    for (std::size_t i = 0; i < p.size(); ++i) plain &= s.volume[i] == p.m[i] / p.rho[i];
+    CHECK(plain);
+    std::vector<double> volume(p.size());
+    for (std::size_t i = 0; i < p.size(); ++i) volume[i] = 0.5 * p.m[i] / p.rho[i] + 1e-3 * static_cast<double>(i);
+    io::writeSnapshot(file, p, 1.25, 42, 3, {"water", "slurry", "mud"}, volume);
+    CHECK(io::readSnapshot(file).volume == volume);
+    CHECK_THROWS_WITH(io::writeSnapshot(file, p, 1.25, 42, 3, {"water"}, std::vector<double>(3, 1.0)),
+                      Catch::Contains("3 volumes for 257 particles"));
 }
 
 TEST_CASE("io: the XDMF series is well-formed and refers to existing datasets", "[io]") {
@@ -173,7 +184,7 @@ TEST_CASE("io: the XDMF series is well-formed and refers to existing datasets", 
         const auto shape = f.root().shape(m[5]);
         good += shape.rows == std::stoul(m[1]) && shape.cols == (m[3].matched ? std::stoul(m[3]) : 0u);
     }
-    CHECK(items == 3 * 10);  // 3 snapshots x (geometry + 9 attributes)
+    CHECK(items == 3 * 11);  // 3 snapshots x (geometry + 10 attributes)
     CHECK(good == items);
     const std::regex time(R"(<Time Value="([^"]+)\")");
     std::vector<double> times;
