@@ -90,12 +90,12 @@ void CoupledSolver::couple(double dt) {
     const double t1 = omp_get_wtime();
     Particles& P = sph_.particles();
     grainGrid_.build(G.x, kernel_->support());
-    coupling::sampleFluidAtGrains(P, sph_.cellGrid(), G, grainGrid_, *kernel_, muOfMaterial_, params_.sampling,
-                                  sampled_);
+    pairs_.build(P.x, sph_.cellGrid(), G.x, *kernel_);
+    coupling::sampleFluidAtGrains(P, pairs_, G, grainGrid_, *kernel_, muOfMaterial_, params_.sampling, sampled_);
     coupling::grainFluidForces(G, sampled_, params_.forces, force_);
     G.fExt = force_;
     if (params_.forces.reaction)
-        coupling::addReactionToFluid(P, G, grainGrid_, *kernel_, sampled_, force_, P.a);
+        coupling::addReactionToFluid(P, pairs_, grainGrid_, sampled_, force_, reactionSum_, P.a);
     stepCap_ = dragRelaxationCap();
     sph_.setStepCap(stepCap_);
     times_.dem += t1 - t0;

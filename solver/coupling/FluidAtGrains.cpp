@@ -9,7 +9,7 @@
 
 namespace sabo::solver::coupling {
 
-void sampleFluidAtGrains(const Particles& fluid, const CellGrid& sphGrid, const dem::Grains& grains,
+void sampleFluidAtGrains(const Particles& fluid, const GrainFluidPairs& pairs, const dem::Grains& grains,
                          const CellGrid& grainGrid, const Kernel& kernel, const std::vector<double>& muOfMaterial,
                          const SamplingParams& params, FluidAtGrains& out) {
     const std::size_t n = grains.size();
@@ -17,6 +17,7 @@ void sampleFluidAtGrains(const Particles& fluid, const CellGrid& sphGrid, const 
     out.velocity.assign(n, Vec3::Zero());
     out.gradP.assign(n, Vec3::Zero());
     const double support = kernel.support();
+    const bool linearFit = params.pressure_gradient == PressureGradient::LinearFit;
     dem::forEachGrain(n, [&](std::size_t k) {
         const Vec3& xk = grains.x[k];
         double solid = 0.0;
@@ -25,28 +26,33 @@ void sampleFluidAtGrains(const Particles& fluid, const CellGrid& sphGrid, const 
         });
         out.porosity[k] = std::clamp(1.0 - solid, params.porosity_min, 1.0);
 
+        const GrainFluidPairs::Span near = pairs.of(k);
         double s = 0.0, rho = 0.0, mu = 0.0, p = 0.0;
         Vec3 u = Vec3::Zero();
         Eigen::Matrix4d A = Eigen::Matrix4d::Zero();  // linear fit: sum V W [1 dx][1 dx]^T
         Eigen::Vector4d b = Eigen::Vector4d::Zero();
-        sphGrid.forEachNear(fluid.x, xk, support, [&](std::uint32_t a, const Vec3& d, double r2) {
-            const double vol = fluid.m[a] / fluid.rho[a], w = vol * kernel.W(std::sqrt(r2));
+        for (std::uint32_t i = 0; i < near.count; ++i) {
+            const std::uint32_t a = near.a[i];
+            const double vol = fluid.m[a] / fluid.rho[a], w = vol * near.W[i];
             s += w;
             rho += w * fluid.rho[a];
             mu += w * muOfMaterial[fluid.material[a]];
             p += w * fluid.p[a];
             u += w * fluid.v[a];
-            const Eigen::Vector4d e(1.0, -d.x(), -d.y(), -d.z());  // [1, x_a - x_k]
-            A += w * e * e.transpose();
-            b += w * fluid.p[a] * e;
-        });
+            if (linearFit) {
+                const Vec3 d = xk - fluid.x[a];
+                const Eigen::Vector4d e(1.0, -d.x(), -d.y(), -d.z());  // [1, x_a - x_k]
+                A += w * e * e.transpose();
+                b += w * fluid.p[a] * e;
+            }
+        }
         out.shepard[k] = s;
         if (!(s > 0.0)) return;  // dry grain
         out.rho[k] = rho / s;
         out.mu[k] = mu / s;
         out.pressure[k] = p / s;
         out.velocity[k] = u / s;
-        if (params.pressure_gradient == PressureGradient::LinearFit) {
+        if (linearFit) {
             if (kernel.dim() == 2) A(2, 2) += 1.0;  // plane runs in x-z: the y slope is 0 by construction
             const Eigen::FullPivLU<Eigen::Matrix4d> lu(A);
             if (lu.rank() == 4) {
@@ -58,11 +64,20 @@ void sampleFluidAtGrains(const Particles& fluid, const CellGrid& sphGrid, const 
         }
         const double pk = out.pressure[k];
         Vec3 g = Vec3::Zero();
-        sphGrid.forEachNear(fluid.x, xk, support, [&](std::uint32_t a, const Vec3& d, double r2) {
-            g += fluid.m[a] / fluid.rho[a] * (fluid.p[a] - pk) * kernel.gradW(d, std::sqrt(r2));
-        });
+        for (std::uint32_t i = 0; i < near.count; ++i) {
+            const std::uint32_t a = near.a[i];
+            g += fluid.m[a] / fluid.rho[a] * (fluid.p[a] - pk) * ((xk - fluid.x[a]) * near.gradFactor[i]);
+        }
         out.gradP[k] = g;
     });
+}
+
+void sampleFluidAtGrains(const Particles& fluid, const CellGrid& sphGrid, const dem::Grains& grains,
+                         const CellGrid& grainGrid, const Kernel& kernel, const std::vector<double>& muOfMaterial,
+                         const SamplingParams& params, FluidAtGrains& out) {
+    GrainFluidPairs pairs;
+    pairs.build(fluid.x, sphGrid, grains.x, kernel);
+    sampleFluidAtGrains(fluid, pairs, grains, grainGrid, kernel, muOfMaterial, params, out);
 }
 
 }  // namespace sabo::solver::coupling

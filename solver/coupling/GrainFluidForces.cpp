@@ -22,19 +22,19 @@ void grainFluidForces(const dem::Grains& grains, const FluidAtGrains& fluid, con
     });
 }
 
-void addReactionToFluid(const Particles& fluid, const dem::Grains& grains, const CellGrid& grainGrid,
-                        const Kernel& kernel, const FluidAtGrains& sampled, const std::vector<Vec3>& force,
+void addReactionToFluid(const Particles& fluid, const GrainFluidPairs& pairs, const CellGrid& grainGrid,
+                        const FluidAtGrains& sampled, const std::vector<Vec3>& force, std::vector<Vec3>& sum,
                         std::vector<Vec3>& accel) {
-    // Per grain, the force per unit Shepard weight; each fluid particle gathers its grains.
-    const double support = kernel.support();
-    dem::forEachGrain(fluid.size(), [&](std::size_t a) {
-        Vec3 acc = Vec3::Zero();
-        grainGrid.forEachNear(grains.x, fluid.x[a], support, [&](std::uint32_t k, const Vec3&, double r2) {
-            if (!(sampled.shepard[k] > 0.0)) return;
-            acc -= force[k] * (kernel.W(std::sqrt(r2)) / sampled.shepard[k]);
-        });
-        accel[a] += acc / fluid.rho[a];  // (m_a/rho_a) W / (m_a S_k) = W / (rho_a S_k)
-    });
+    sum.assign(fluid.size(), Vec3::Zero());
+    for (const std::uint32_t k : grainGrid.order()) {
+        if (!(sampled.shepard[k] > 0.0)) continue;
+        const GrainFluidPairs::Span near = pairs.of(k);
+        const Vec3 f = force[k];
+        const double shepard = sampled.shepard[k];
+        for (std::uint32_t i = 0; i < near.count; ++i) sum[near.a[i]] -= f * (near.W[i] / shepard);
+    }
+    // (m_a/rho_a) W / (m_a S_k) = W / (rho_a S_k)
+    forEachParticle(fluid.size(), [&](std::size_t a) { accel[a] += sum[a] / fluid.rho[a]; });
 }
 
 }  // namespace sabo::solver::coupling

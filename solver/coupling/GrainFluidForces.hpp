@@ -25,9 +25,13 @@ void grainFluidForces(const dem::Grains& grains, const FluidAtGrains& fluid, con
                       std::vector<Vec3>& force);
 
 // Adds the reaction of `force` (the grains' coupling forces) to the SPH accelerations `accel`
-// (m/s^2, one per fluid particle). grainGrid: on grains.x with cell >= kernel.support().
-void addReactionToFluid(const Particles& fluid, const dem::Grains& grains, const CellGrid& grainGrid,
-                        const Kernel& kernel, const FluidAtGrains& sampled, const std::vector<Vec3>& force,
+// (m/s^2, one per fluid particle), over the pairs the sampling used. Each fluid particle sums
+// its grains in grainGrid's cell order (grainGrid: built on grains.x), the same for any thread
+// count; `sum` is scratch (resized to the fluid). The scatter runs on one thread: one pass
+// over the pairs with their kernel values, cheaper than the ~150 grain candidates per fluid
+// particle a grid walk from the fluid side tested.
+void addReactionToFluid(const Particles& fluid, const GrainFluidPairs& pairs, const CellGrid& grainGrid,
+                        const FluidAtGrains& sampled, const std::vector<Vec3>& force, std::vector<Vec3>& sum,
                         std::vector<Vec3>& accel);
 
 }  // namespace sabo::solver::coupling

@@ -50,8 +50,9 @@ int main(int argc, char** argv) {
     dem::Grains& G = stepper.grains();
     const Kernel kernel(KernelType::CubicSpline, 3, h);
     CellGrid sphGrid, grainGrid;
+    coupling::GrainFluidPairs pairs;
     coupling::FluidAtGrains at;
-    std::vector<Vec3> force, accel(P.size(), Vec3::Zero());
+    std::vector<Vec3> force, accel(P.size(), Vec3::Zero()), sum;
     double tGrid = 0, tSample = 0, tForce = 0, tReact = 0, tDem = 0;
     int sub = 0;
     const double dtSph = 1e-4;
@@ -61,14 +62,15 @@ int main(int argc, char** argv) {
         grainGrid.build(G.x, kernel.support());
         tGrid += since(t);
         t = Clock::now();
-        coupling::sampleFluidAtGrains(P, sphGrid, G, grainGrid, kernel, {1e-3}, {}, at);
+        pairs.build(P.x, sphGrid, G.x, kernel);
+        coupling::sampleFluidAtGrains(P, pairs, G, grainGrid, kernel, {1e-3}, {}, at);
         tSample += since(t);
         t = Clock::now();
         coupling::grainFluidForces(G, at, {}, force);
         G.fExt = force;
         tForce += since(t);
         t = Clock::now();
-        coupling::addReactionToFluid(P, G, grainGrid, kernel, at, force, accel);
+        coupling::addReactionToFluid(P, pairs, grainGrid, at, force, sum, accel);
         tReact += since(t);
         t = Clock::now();
         sub += stepper.advance(dtSph);

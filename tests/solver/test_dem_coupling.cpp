@@ -36,6 +36,7 @@ Particles hydrostaticLattice(const Vec3& lo, const Vec3& hi, double L0, double r
 struct Sampler {
     Kernel kernel;
     CellGrid sphGrid, grainGrid;
+    GrainFluidPairs pairs;
     FluidAtGrains at;
     std::vector<Vec3> force;
     SamplingParams sampling;
@@ -45,7 +46,8 @@ struct Sampler {
     void run(const Particles& P, const Grains& G, double mu) {
         sphGrid.build(P.x, kernel.support());
         grainGrid.build(G.x, kernel.support());
-        sampleFluidAtGrains(P, sphGrid, G, grainGrid, kernel, {mu}, sampling, at);
+        pairs.build(P.x, sphGrid, G.x, kernel);
+        sampleFluidAtGrains(P, pairs, G, grainGrid, kernel, {mu}, sampling, at);
         grainFluidForces(G, at, forces, force);
     }
 };
@@ -187,8 +189,8 @@ TEST_CASE("coupling forces on grains and fluid cancel to round-off", "[dem][V4]"
     Sampler s(h);
     s.forces.sphericity = 0.667;
     s.run(P, G, 1e-3);
-    std::vector<Vec3> accel(P.size(), Vec3::Zero());
-    addReactionToFluid(P, G, s.grainGrid, s.kernel, s.at, s.force, accel);
+    std::vector<Vec3> accel(P.size(), Vec3::Zero()), sum;
+    addReactionToFluid(P, s.pairs, s.grainGrid, s.at, s.force, sum, accel);
     Vec3 onGrains = Vec3::Zero(), onFluid = Vec3::Zero();
     double scale = 0.0;
     int dense = 0;
