@@ -18,6 +18,10 @@ void sampleFluidAtGrains(const Particles& fluid, const GrainFluidPairs& pairs, c
     out.gradP.assign(n, Vec3::Zero());
     const double support = kernel.support();
     const bool linearFit = params.pressure_gradient == PressureGradient::LinearFit;
+    // Each SPH particle is a neighbour of many grains (up to ~30 at the Yohutagawa main resolution).
+    std::vector<double>& volume = out.fluidVolume;
+    volume.resize(fluid.size());
+    forEachParticle(fluid.size(), [&](std::size_t a) { volume[a] = fluid.m[a] / fluid.rho[a]; });
     dem::forEachGrain(n, [&](std::size_t k) {
         const Vec3& xk = grains.x[k];
         double solid = 0.0;
@@ -33,7 +37,7 @@ void sampleFluidAtGrains(const Particles& fluid, const GrainFluidPairs& pairs, c
         Eigen::Vector4d b = Eigen::Vector4d::Zero();
         for (std::uint32_t i = 0; i < near.count; ++i) {
             const std::uint32_t a = near.a[i];
-            const double vol = fluid.m[a] / fluid.rho[a], w = vol * near.W[i];
+            const double w = volume[a] * near.W[i];
             s += w;
             rho += w * fluid.rho[a];
             mu += w * muOfMaterial[fluid.material[a]];
@@ -66,7 +70,7 @@ void sampleFluidAtGrains(const Particles& fluid, const GrainFluidPairs& pairs, c
         Vec3 g = Vec3::Zero();
         for (std::uint32_t i = 0; i < near.count; ++i) {
             const std::uint32_t a = near.a[i];
-            g += fluid.m[a] / fluid.rho[a] * (fluid.p[a] - pk) * ((xk - fluid.x[a]) * near.gradFactor[i]);
+            g += volume[a] * (fluid.p[a] - pk) * ((xk - fluid.x[a]) * near.gradFactor[i]);
         }
         out.gradP[k] = g;
     });

@@ -32,6 +32,7 @@ struct FluidAtGrains {
     std::vector<double> pressure;  // Pa
     std::vector<Vec3> velocity;    // u_k, m/s
     std::vector<Vec3> gradP;       // Pa/m
+    std::vector<double> fluidVolume;  // scratch: m_a / rho_a of each SPH particle, once per call
 };
 
 struct SamplingParams {

@@ -7,7 +7,9 @@
 // gradient) and the reaction walked the grain grid from each of the 11,000 fluid particles
 // again: at the Yohutagawa main resolution ~300 fluid particles per grain, 31% of a step.
 // A grain's pairs are listed in the order CellGrid::forEachNear visits them (cell-sorted),
-// with the same distance expression, so sums over them equal a walk of the grid bit for bit.
+// with the same distance test, so sums over them equal a walk of the grid bit for bit; the
+// candidates come from the grid's cell-sorted position copies (CellGrid::collectNear,
+// branch-free), and the kernel values are evaluated vectorised over each block.
 // The lists are kept per fixed block of grains (not per thread): the layout, and anything
 // summed from it, does not depend on the thread count. Buffers are reused (no allocation
 // once grown). No physics here.
@@ -47,6 +49,7 @@ private:
     struct Block {
         std::vector<std::uint32_t> a;
         std::vector<double> W, gradFactor;
+        std::vector<std::uint32_t> candidates;  // scratch of one grain's grid search
     };
     std::vector<Block> blocks_;
     std::vector<std::uint32_t> begin_, count_;  // per grain, within its block
