@@ -90,8 +90,9 @@ void CoupledSolver::couple(double dt) {
     const double t1 = omp_get_wtime();
     Particles& P = sph_.particles();
     grainGrid_.build(G.x, kernel_->support());
-    pairs_.build(P.x, sph_.cellGrid(), G.x, *kernel_);
-    coupling::sampleFluidAtGrains(P, pairs_, G, grainGrid_, *kernel_, muOfMaterial_, params_.sampling, sampled_);
+    pairs_.build(P.x, sph_.cellGrid(), G.x, *kernel_, true);
+    grainPairs_.build(G.x, grainGrid_, G.x, *kernel_, false);
+    coupling::sampleFluidAtGrains(P, pairs_, G, grainPairs_, *kernel_, muOfMaterial_, params_.sampling, sampled_);
     coupling::grainFluidForces(G, sampled_, params_.forces, force_);
     G.fExt = force_;
     if (params_.forces.reaction)

@@ -7,7 +7,7 @@
 //      the fluid (DEM-FEM contact, per-part reactions kept apart from the fluid's);
 //   2. sample the fluid at their new positions (FluidAtGrains: porosity, fluid velocity,
 //      pressure gradient, with the coupling kernel of smoothing length h_c), over the
-//      grain-fluid pairs found once (GrainFluidPairs) for this and the reaction;
+//      grain-fluid pairs found once (KernelPairs) for this and the reaction;
 //   3. get drag + buoyancy (GrainFluidForces; held in Grains::fExt for the next advance), and
 //      the fluid gets the equal and opposite reaction in its accelerations before its
 //      closing half kick.
@@ -97,7 +97,8 @@ private:
     CouplingParams params_;
     std::unique_ptr<Kernel> kernel_;
     CellGrid grainGrid_;
-    coupling::GrainFluidPairs pairs_;  // grain-fluid pairs of this step: sampling and reaction
+    coupling::KernelPairs pairs_;       // grain-fluid pairs of this step: sampling and reaction
+    coupling::KernelPairs grainPairs_;  // grain-grain pairs of this step: porosity
     coupling::FluidAtGrains sampled_;
     std::vector<Vec3> reactionSum_;
     std::vector<Vec3> force_;

@@ -24,21 +24,21 @@ public:
     double h() const { return h_; }
     double support() const { return 2.0 * h_; }
 
-    double W(double r) const {
-        const double q = r * invH_;
-        if (q >= 2.0) return 0.0;
-        if (type_ == KernelType::CubicSpline) {
-            if (q < 1.0) return norm_ * (1.0 - 1.5 * q * q + 0.75 * q * q * q);
-            const double t = 2.0 - q;
-            return norm_ * 0.25 * t * t * t;
-        }
-        const double t = 1.0 - 0.5 * q;
-        if (dim_ == 1) return norm_ * t * t * t * (1.5 * q + 1.0);
-        return norm_ * t * t * t * t * (2.0 * q + 1.0);
-    }
-
     // Pieces are selected, not branched to, so that loops over pairs vectorise (the type
     // and dimension tests are loop-invariant and get hoisted).
+    double W(double r) const {
+        const double q = r * invH_;
+        double w;
+        if (type_ == KernelType::CubicSpline) {
+            const double t = 2.0 - q;
+            w = q < 1.0 ? norm_ * (1.0 - 1.5 * q * q + 0.75 * q * q * q) : norm_ * 0.25 * t * t * t;
+        } else {
+            const double t = 1.0 - 0.5 * q;
+            w = dim_ == 1 ? norm_ * t * t * t * (1.5 * q + 1.0) : norm_ * t * t * t * t * (2.0 * q + 1.0);
+        }
+        return q < 2.0 ? w : 0.0;
+    }
+
     double dWdr(double r) const {
         const double q = r * invH_;
         const double f = norm_ * invH_;

@@ -1,22 +1,28 @@
 #include "solver/coupling/FluidAtGrains.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <numbers>
 
 #include <Eigen/Dense>
 
+#include "solver/core/MulAdd.hpp"
 #include "solver/dem/GrainLoop.hpp"
 
 namespace sabo::solver::coupling {
 
-void sampleFluidAtGrains(const Particles& fluid, const GrainFluidPairs& pairs, const dem::Grains& grains,
-                         const CellGrid& grainGrid, const Kernel& kernel, const std::vector<double>& muOfMaterial,
+// The porosity sum takes mulAdd (core/MulAdd.hpp): one rounding per term where the CPU has
+// FMA, as GCC compiled the grid walk this loop replaced; in this tight loop its FMA-chain
+// tuning for Zen (-mtune) splits the chain into a multiply and an add instead, which changed
+// the last bit of ~30% of the porosities. Explicit, the results stay those of before.
+
+void sampleFluidAtGrains(const Particles& fluid, const KernelPairs& pairs, const dem::Grains& grains,
+                         const KernelPairs& grainPairs, const Kernel& kernel, const std::vector<double>& muOfMaterial,
                          const SamplingParams& params, FluidAtGrains& out) {
     const std::size_t n = grains.size();
     for (auto* f : {&out.shepard, &out.porosity, &out.rho, &out.mu, &out.pressure}) f->assign(n, 0.0);
     out.velocity.assign(n, Vec3::Zero());
     out.gradP.assign(n, Vec3::Zero());
-    const double support = kernel.support();
     const bool linearFit = params.pressure_gradient == PressureGradient::LinearFit;
     // Each SPH particle is a neighbour of many grains (up to ~30 at the Yohutagawa main resolution).
     std::vector<double>& volume = out.fluidVolume;
@@ -25,18 +31,18 @@ void sampleFluidAtGrains(const Particles& fluid, const GrainFluidPairs& pairs, c
     dem::forEachGrain(n, [&](std::size_t k) {
         const Vec3& xk = grains.x[k];
         double solid = 0.0;
-        grainGrid.forEachNear(grains.x, xk, support, [&](std::uint32_t l, const Vec3&, double r2) {
-            solid += dem::sphereVolume(grains.radius[l]) * kernel.W(std::sqrt(r2));
-        });
+        const KernelPairs::Span grainsNear = grainPairs.of(k);
+        for (std::uint32_t i = 0; i < grainsNear.count; ++i)
+            solid = mulAdd(dem::sphereVolume(grains.radius[grainsNear.j[i]]), grainsNear.W[i], solid);
         out.porosity[k] = std::clamp(1.0 - solid, params.porosity_min, 1.0);
 
-        const GrainFluidPairs::Span near = pairs.of(k);
+        const KernelPairs::Span near = pairs.of(k);
         double s = 0.0, rho = 0.0, mu = 0.0, p = 0.0;
         Vec3 u = Vec3::Zero();
         Eigen::Matrix4d A = Eigen::Matrix4d::Zero();  // linear fit: sum V W [1 dx][1 dx]^T
         Eigen::Vector4d b = Eigen::Vector4d::Zero();
         for (std::uint32_t i = 0; i < near.count; ++i) {
-            const std::uint32_t a = near.a[i];
+            const std::uint32_t a = near.j[i];
             const double w = volume[a] * near.W[i];
             s += w;
             rho += w * fluid.rho[a];
@@ -69,7 +75,7 @@ void sampleFluidAtGrains(const Particles& fluid, const GrainFluidPairs& pairs, c
         const double pk = out.pressure[k];
         Vec3 g = Vec3::Zero();
         for (std::uint32_t i = 0; i < near.count; ++i) {
-            const std::uint32_t a = near.a[i];
+            const std::uint32_t a = near.j[i];
             g += volume[a] * (fluid.p[a] - pk) * ((xk - fluid.x[a]) * near.gradFactor[i]);
         }
         out.gradP[k] = g;
@@ -79,9 +85,10 @@ void sampleFluidAtGrains(const Particles& fluid, const GrainFluidPairs& pairs, c
 void sampleFluidAtGrains(const Particles& fluid, const CellGrid& sphGrid, const dem::Grains& grains,
                          const CellGrid& grainGrid, const Kernel& kernel, const std::vector<double>& muOfMaterial,
                          const SamplingParams& params, FluidAtGrains& out) {
-    GrainFluidPairs pairs;
-    pairs.build(fluid.x, sphGrid, grains.x, kernel);
-    sampleFluidAtGrains(fluid, pairs, grains, grainGrid, kernel, muOfMaterial, params, out);
+    KernelPairs pairs, grainPairs;
+    pairs.build(fluid.x, sphGrid, grains.x, kernel, true);
+    grainPairs.build(grains.x, grainGrid, grains.x, kernel, false);
+    sampleFluidAtGrains(fluid, pairs, grains, grainPairs, kernel, muOfMaterial, params, out);
 }
 
 }  // namespace sabo::solver::coupling

@@ -11,10 +11,11 @@
 //                      by a wall or the free surface -- a grain resting on the bottom of a
 //                      tank sees half a kernel, and the plain form then misses its buoyancy.
 // Gather-style over grains (each grain writes its own entries), deterministic. The SPH
-// neighbours come from a GrainFluidPairs list (with their kernel values), found once per step.
+// neighbours (and the grains of the porosity sum) come from KernelPairs lists, found once per
+// step with their kernel values.
 #include <vector>
 
-#include "solver/coupling/GrainFluidPairs.hpp"
+#include "solver/coupling/KernelPairs.hpp"
 
 #include "solver/core/Kernel.hpp"
 #include "solver/core/Particles.hpp"
@@ -49,14 +50,16 @@ inline double lonePorosity(const Kernel& kernel, double diameter) {
     return 1.0 - dem::sphereVolume(0.5 * diameter) * kernel.W(0.0);
 }
 
-// pairs: built on fluid.x and grains.x with `kernel`; grainGrid: on grains.x (any cell size).
+// pairs: the SPH particles around each grain (KernelPairs::build(fluid.x, grid, grains.x, kernel,
+// true)); grainPairs: the grains around each grain (build(grains.x, grid, grains.x, kernel, _)).
 // muOfMaterial: dynamic viscosity of each SPH material index, Pa s. Only the linear fit
 // accumulates its 4 x 4 moment matrix (the Shepard difference needs none).
-void sampleFluidAtGrains(const Particles& fluid, const GrainFluidPairs& pairs, const dem::Grains& grains,
-                         const CellGrid& grainGrid, const Kernel& kernel, const std::vector<double>& muOfMaterial,
+void sampleFluidAtGrains(const Particles& fluid, const KernelPairs& pairs, const dem::Grains& grains,
+                         const KernelPairs& grainPairs, const Kernel& kernel, const std::vector<double>& muOfMaterial,
                          const SamplingParams& params, FluidAtGrains& out);
 
-// The same, finding the pairs on sphGrid (built on fluid.x) first: for tests and one-off calls.
+// The same, finding the pairs on sphGrid (built on fluid.x) and grainGrid (on grains.x)
+// first: for tests and one-off calls.
 void sampleFluidAtGrains(const Particles& fluid, const CellGrid& sphGrid, const dem::Grains& grains,
                          const CellGrid& grainGrid, const Kernel& kernel, const std::vector<double>& muOfMaterial,
                          const SamplingParams& params, FluidAtGrains& out);

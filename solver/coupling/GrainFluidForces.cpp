@@ -22,16 +22,16 @@ void grainFluidForces(const dem::Grains& grains, const FluidAtGrains& fluid, con
     });
 }
 
-void addReactionToFluid(const Particles& fluid, const GrainFluidPairs& pairs, const CellGrid& grainGrid,
+void addReactionToFluid(const Particles& fluid, const KernelPairs& pairs, const CellGrid& grainGrid,
                         const FluidAtGrains& sampled, const std::vector<Vec3>& force, std::vector<Vec3>& sum,
                         std::vector<Vec3>& accel) {
     sum.assign(fluid.size(), Vec3::Zero());
     for (const std::uint32_t k : grainGrid.order()) {
         if (!(sampled.shepard[k] > 0.0)) continue;
-        const GrainFluidPairs::Span near = pairs.of(k);
+        const KernelPairs::Span near = pairs.of(k);
         const Vec3 f = force[k];
         const double shepard = sampled.shepard[k];
-        for (std::uint32_t i = 0; i < near.count; ++i) sum[near.a[i]] -= f * (near.W[i] / shepard);
+        for (std::uint32_t i = 0; i < near.count; ++i) sum[near.j[i]] -= f * (near.W[i] / shepard);
     }
     // (m_a/rho_a) W / (m_a S_k) = W / (rho_a S_k)
     forEachParticle(fluid.size(), [&](std::size_t a) { accel[a] += sum[a] / fluid.rho[a]; });

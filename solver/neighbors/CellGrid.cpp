@@ -9,6 +9,8 @@
 #include <immintrin.h>
 #endif
 
+#include "solver/core/MulAdd.hpp"
+
 namespace sabo::solver {
 
 void CellGrid::build(const std::vector<Vec3>& x, double cellSize) {
@@ -152,17 +154,8 @@ std::size_t CellGrid::memoryBytes() const {
            (sortedX_.capacity() + sortedY_.capacity() + sortedZ_.capacity()) * 8;
 }
 
-namespace {
-// a b + c rounded once where the CPU has FMA (as the vector path), else twice (as the
-// compiler would): the same formula on every path of one build.
-inline double mulAdd(double a, double b, double c) {
-#if defined(__FMA__)
-    return std::fma(a, b, c);
-#else
-    return a * b + c;
-#endif
-}
-}  // namespace
+// mulAdd (core/MulAdd.hpp): one rounding where the CPU has FMA, as the vector path: the
+// same formula on every path of one build.
 // The kernel of collectWithin and collectNear; inline, so collectNear hoists the
 // broadcasts out of its ranges.
 inline std::uint32_t CellGrid::collectRange(const Vec3& p, double r2max, std::uint32_t b, std::uint32_t e,

@@ -3,7 +3,10 @@
 // Times one coupled step of each unit -- neighbour grids, fluid sampling at the grains
 // (porosity, velocity, pressure gradient), drag + buoyancy, reaction on the fluid -- and a
 // DEM advance with the sub-steps that one SPH step of dt_sph = 1e-4 s needs.
-//   bench_dem_coupling [sph=100000] [grains=10000] [steps=20]
+//   bench_dem_coupling [sph=100000] [grains=10000] [steps=20] [hc=1.25]
+// hc: the coupling smoothing length h_c in units of L0. 1.25 (= the SPH h here) gives ~60
+// fluid particles per grain; 2.06 is the Yohutagawa main resolution's ratio (h_c = 1.5 d =
+// 1.65 m at L0 0.8 m), ~300 per grain.
 // The SPH terms themselves belong to the Solver (bench there); this isolates DEM + coupling.
 #include <chrono>
 #include <cmath>
@@ -24,6 +27,7 @@ int main(int argc, char** argv) {
     const int nSph = argc > 1 ? std::atoi(argv[1]) : 100000;
     const int nGrains = argc > 2 ? std::atoi(argv[2]) : 10000;
     const int steps = argc > 3 ? std::atoi(argv[3]) : 20;
+    const double hcOverL0 = argc > 4 ? std::atof(argv[4]) : 1.25;
     // Box L x L x H of fluid, L0 = 2 mm; grains d = 2.7 mm (V6) in its lower part.
     const double L0 = 0.002, h = 1.25 * L0, rho = 1000.0, r = 0.00135;
     const int side = int(std::cbrt(nSph / 2.0));  // lattice side x side x 2 side
@@ -48,22 +52,25 @@ int main(int argc, char** argv) {
     stepper.addWalls(openBox(Vec3(0, 0, 0), Vec3(L, L, H), 3));
     stepper.initialize();
     dem::Grains& G = stepper.grains();
-    const Kernel kernel(KernelType::CubicSpline, 3, h);
+    const Kernel kernel(KernelType::CubicSpline, 3, hcOverL0 * L0);
     CellGrid sphGrid, grainGrid;
-    coupling::GrainFluidPairs pairs;
+    coupling::KernelPairs pairs, grainPairs;
     coupling::FluidAtGrains at;
     std::vector<Vec3> force, accel(P.size(), Vec3::Zero()), sum;
-    double tGrid = 0, tSample = 0, tForce = 0, tReact = 0, tDem = 0;
+    double tGrid = 0, tPairs = 0, tSample = 0, tForce = 0, tReact = 0, tDem = 0;
     int sub = 0;
     const double dtSph = 1e-4;
     for (int s = 0; s < steps; ++s) {
         auto t = Clock::now();
-        sphGrid.build(P.x, kernel.support());
+        sphGrid.build(P.x, h);  // the SPH solver's cell: half its support
         grainGrid.build(G.x, kernel.support());
         tGrid += since(t);
         t = Clock::now();
-        pairs.build(P.x, sphGrid, G.x, kernel);
-        coupling::sampleFluidAtGrains(P, pairs, G, grainGrid, kernel, {1e-3}, {}, at);
+        pairs.build(P.x, sphGrid, G.x, kernel, true);
+        grainPairs.build(G.x, grainGrid, G.x, kernel, false);
+        tPairs += since(t);
+        t = Clock::now();
+        coupling::sampleFluidAtGrains(P, pairs, G, grainPairs, kernel, {1e-3}, {}, at);
         tSample += since(t);
         t = Clock::now();
         coupling::grainFluidForces(G, at, {}, force);
@@ -76,13 +83,15 @@ int main(int argc, char** argv) {
         sub += stepper.advance(dtSph);
         tDem += since(t);
     }
-    const double total = tGrid + tSample + tForce + tReact + tDem;
-    const double coupling = tGrid + tSample + tForce + tReact;
-    std::printf("bench_dem_coupling: %zu SPH, %zu grains, %d threads, %d steps of %.0e s (%d DEM sub-steps each)\n",
-                P.size(), G.size(), omp_get_max_threads(), steps, dtSph, sub / steps);
-    std::printf("  per step: coupling %.2f ms (grids %.2f, sampling %.2f, drag+buoyancy %.2f, reaction %.2f), "
+    const double total = tGrid + tPairs + tSample + tForce + tReact + tDem;
+    const double coupling = tGrid + tPairs + tSample + tForce + tReact;
+    std::printf("bench_dem_coupling: %zu SPH, %zu grains, h_c = %.2f L0 (%.0f fluid particles per grain), %d threads, "
+                "%d steps of %.0e s (%d DEM sub-steps each)\n",
+                P.size(), G.size(), hcOverL0, double(pairs.pairCount()) / double(G.size()), omp_get_max_threads(), steps,
+                dtSph, sub / steps);
+    std::printf("  per step: coupling %.2f ms (grids %.2f, pairs %.2f, sampling %.2f, drag+buoyancy %.2f, reaction %.2f), "
                 "DEM %.2f ms; shares coupling %.0f %%, DEM %.0f %%\n",
-                1e3 * coupling / steps, 1e3 * tGrid / steps, 1e3 * tSample / steps, 1e3 * tForce / steps,
+                1e3 * coupling / steps, 1e3 * tGrid / steps, 1e3 * tPairs / steps, 1e3 * tSample / steps, 1e3 * tForce / steps,
                 1e3 * tReact / steps, 1e3 * tDem / steps, 100 * coupling / total, 100 * tDem / total);
     std::printf("  coupling throughput %.3g (SPH + grain)-particle-steps/s; DEM %.3g grain-substeps/s\n",
                 double(P.size() + G.size()) * steps / coupling, double(G.size()) * sub / tDem);

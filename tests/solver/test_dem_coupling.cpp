@@ -36,7 +36,7 @@ Particles hydrostaticLattice(const Vec3& lo, const Vec3& hi, double L0, double r
 struct Sampler {
     Kernel kernel;
     CellGrid sphGrid, grainGrid;
-    GrainFluidPairs pairs;
+    KernelPairs pairs, grainPairs;
     FluidAtGrains at;
     std::vector<Vec3> force;
     SamplingParams sampling;
@@ -46,8 +46,9 @@ struct Sampler {
     void run(const Particles& P, const Grains& G, double mu) {
         sphGrid.build(P.x, kernel.support());
         grainGrid.build(G.x, kernel.support());
-        pairs.build(P.x, sphGrid, G.x, kernel);
-        sampleFluidAtGrains(P, pairs, G, grainGrid, kernel, {mu}, sampling, at);
+        pairs.build(P.x, sphGrid, G.x, kernel, true);
+        grainPairs.build(G.x, grainGrid, G.x, kernel, false);
+        sampleFluidAtGrains(P, pairs, G, grainPairs, kernel, {mu}, sampling, at);
         grainFluidForces(G, at, forces, force);
     }
 };

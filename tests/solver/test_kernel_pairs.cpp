@@ -1,7 +1,8 @@
-// GrainFluidPairs against brute force (Cabana's neighbour-list tests, ARCHITECTURE.md), and
+// KernelPairs against brute force (Cabana's neighbour-list tests, ARCHITECTURE.md), and
 // the coupling sums over it: the sampling as a walk of the grid, the reaction as a brute-force
 // sum over all grains, and both independent of the thread count.
 #include <catch2/catch.hpp>
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 #include <omp.h>
@@ -37,48 +38,63 @@ struct Mix {
         sphGrid.build(P.x, 0.5 * kernel.support());  // the SPH solver's cell: half the SPH support
         grainGrid.build(G.x, kernel.support());
     }
+    void buildPairs(KernelPairs& pairs, KernelPairs& grainPairs) const {
+        pairs.build(P.x, sphGrid, G.x, kernel, true);
+        grainPairs.build(G.x, grainGrid, G.x, kernel, false);
+    }
 };
 
-}  // namespace
-
-TEST_CASE("grain-fluid pairs: the fluid particles within 2 h_c of each grain, in the grid's walk order",
-          "[dem][grains]") {
-    Mix m;
-    GrainFluidPairs pairs;
-    pairs.build(m.P.x, m.sphGrid, m.G.x, m.kernel);
-    REQUIRE(pairs.grains() == m.G.size());
-    const double r2max = m.kernel.support() * m.kernel.support();
+// Every listed pair against a walk of the grid (same order) and a brute-force search (same
+// set), with exact kernel values; returns the number of pairs.
+std::size_t checkAgainstBruteForce(const KernelPairs& pairs, const std::vector<Vec3>& x, const CellGrid& grid,
+                                   const std::vector<Vec3>& p, const Kernel& kernel, bool gradients) {
+    REQUIRE(pairs.points() == p.size());
+    const double r2max = kernel.support() * kernel.support();
     std::size_t total = 0, mismatched = 0;
-    for (std::size_t k = 0; k < m.G.size(); ++k) {
-        const GrainFluidPairs::Span near = pairs.of(k);
+    for (std::size_t k = 0; k < p.size(); ++k) {
+        const KernelPairs::Span near = pairs.of(k);
         std::vector<std::uint32_t> walked, brute;
-        m.sphGrid.forEachNear(m.P.x, m.G.x[k], m.kernel.support(),
-                              [&](std::uint32_t a, const Vec3&, double) { walked.push_back(a); });
-        for (std::uint32_t a = 0; a < m.P.size(); ++a)
-            if ((m.G.x[k] - m.P.x[a]).squaredNorm() < r2max) brute.push_back(a);
-        std::vector<std::uint32_t> listed(near.a, near.a + near.count);
+        grid.forEachNear(x, p[k], kernel.support(), [&](std::uint32_t j, const Vec3&, double) { walked.push_back(j); });
+        for (std::uint32_t j = 0; j < x.size(); ++j)
+            if ((p[k] - x[j]).squaredNorm() < r2max) brute.push_back(j);
+        std::vector<std::uint32_t> listed(near.j, near.j + near.count);
         mismatched += listed != walked;
         std::sort(listed.begin(), listed.end());
         mismatched += listed != brute;
         for (std::uint32_t i = 0; i < near.count; ++i) {
-            const double r = (m.G.x[k] - m.P.x[near.a[i]]).norm();
-            mismatched += near.W[i] != m.kernel.W(r) || near.gradFactor[i] != m.kernel.gradFactor(r);
+            const double r = (p[k] - x[near.j[i]]).norm();
+            mismatched += near.W[i] != kernel.W(r);
+            if (gradients) mismatched += near.gradFactor[i] != kernel.gradFactor(r);
         }
         total += near.count;
     }
-    std::cout << "grain-fluid pairs: " << total << " pairs, " << double(total) / m.G.size() << " per grain\n";
-    CHECK(total == pairs.pairCount());
-    CHECK(total > 20 * m.G.size());
     CHECK(mismatched == 0);
+    CHECK(total == pairs.pairCount());
+    CHECK((pairs.of(0).gradFactor != nullptr) == gradients);
+    return total;
+}
+
+}  // namespace
+
+TEST_CASE("kernel pairs: the particles within 2 h of each point, in the grid's walk order", "[dem][grains]") {
+    Mix m;
+    KernelPairs pairs, grainPairs;
+    m.buildPairs(pairs, grainPairs);
+    const std::size_t fluid = checkAgainstBruteForce(pairs, m.P.x, m.sphGrid, m.G.x, m.kernel, true);
+    const std::size_t grains = checkAgainstBruteForce(grainPairs, m.G.x, m.grainGrid, m.G.x, m.kernel, false);
+    std::cout << "kernel pairs: " << double(fluid) / m.G.size() << " fluid particles and " << double(grains) / m.G.size()
+              << " grains per grain\n";
+    CHECK(fluid > 20 * m.G.size());
+    CHECK(grains > m.G.size());  // each grain lists itself, and some others
 }
 
 TEST_CASE("reaction over the pairs equals the brute-force sum over all grains", "[dem][grains]") {
     Mix m;
-    GrainFluidPairs pairs;
-    pairs.build(m.P.x, m.sphGrid, m.G.x, m.kernel);
+    KernelPairs pairs, grainPairs;
+    m.buildPairs(pairs, grainPairs);
     FluidAtGrains at;
     for (const auto pg : {PressureGradient::ShepardDifference, PressureGradient::LinearFit}) {
-        sampleFluidAtGrains(m.P, pairs, m.G, m.grainGrid, m.kernel, {1e-3}, {.pressure_gradient = pg}, at);
+        sampleFluidAtGrains(m.P, pairs, m.G, grainPairs, m.kernel, {1e-3}, {.pressure_gradient = pg}, at);
         std::vector<Vec3> force, accel(m.P.size(), Vec3::Zero()), sum;
         grainFluidForces(m.G, at, {}, force);
         addReactionToFluid(m.P, pairs, m.grainGrid, at, force, sum, accel);
@@ -105,9 +121,9 @@ TEST_CASE("pairs, sampling and reaction: bit-identical for 1 and 2 threads", "[d
     auto run = [&](int threads, FluidAtGrains& at, std::vector<Vec3>& accel) {
         const int before = omp_get_max_threads();
         omp_set_num_threads(threads);
-        GrainFluidPairs pairs;
-        pairs.build(m.P.x, m.sphGrid, m.G.x, m.kernel);
-        sampleFluidAtGrains(m.P, pairs, m.G, m.grainGrid, m.kernel, {1e-3},
+        KernelPairs pairs, grainPairs;
+        m.buildPairs(pairs, grainPairs);
+        sampleFluidAtGrains(m.P, pairs, m.G, grainPairs, m.kernel, {1e-3},
                             {.pressure_gradient = PressureGradient::ShepardDifference}, at);
         std::vector<Vec3> force, sum;
         grainFluidForces(m.G, at, {}, force);
