@@ -17,6 +17,9 @@ StagedOutput::StagedOutput(std::filesystem::path outDir, std::vector<std::string
         if (start == Start::Fresh) std::filesystem::remove_all(partial(n));
         std::filesystem::create_directories(partial(n));
     }
+    // A continued stage's folder holds the checkpoint it continues from: a resume that
+    // fails (before its first step or later) must not delete it.
+    kept_ = start == Start::Continue;
 }
 
 StagedOutput::~StagedOutput() {

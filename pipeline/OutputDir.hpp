@@ -14,7 +14,9 @@ public:
     // left there (simulate --resume).
     enum class Start { Fresh, Continue };
     StagedOutput(std::filesystem::path outDir, std::vector<std::string> names, Start start = Start::Fresh);
-    ~StagedOutput();  // removes the .partial folders (and an empty new DIR) unless commit() or keep() ran
+    // Removes the .partial folders (and an empty new DIR) unless commit() or keep() ran or
+    // the stage was continued (Start::Continue never deletes what it continues from).
+    ~StagedOutput();
     StagedOutput(const StagedOutput&) = delete;
     StagedOutput& operator=(const StagedOutput&) = delete;
 

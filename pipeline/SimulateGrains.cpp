@@ -62,8 +62,9 @@ std::vector<ParamSpec> grainParameters() {
                             "tangential.") + runWide},
         {.key = "grain_material[].wall_stiffness", .type = T::Number, .unit = "N/m", .defaultText = "penalty rule",
          .min = 0, .max = inf, .minExclusive = true,
-         .doc = std::string("Direct grain-wall stiffness K_c; unset: max(alpha K A / l_max, SOFSCL m / dt^2) with "
-                            "the [simulate.contact] penalty_alpha and sofscl (PHYSICS.md 5).") + runWide},
+         .doc = std::string("Direct grain-wall stiffness K_c; unset: max(alpha K A / l_max, SOFSCL m / dt_c^2, "
+                            "dt_c the DEM sub-step, following it down slowly) with the [simulate.contact] penalty_alpha and "
+                            "sofscl (PHYSICS.md 5).") + runWide},
 
         // [[grains]]
         {.key = "grains[].material", .type = T::String, .required = true, .doc = "Name of a [[grain_material]]."},

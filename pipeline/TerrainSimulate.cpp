@@ -104,6 +104,7 @@ void readTerrainCase(const CaseFile& cf, const SimulationInputs& in, SimulationC
         r.key = fmt::format("mesh part '{}'", r.name);
         r.type = r.name == "terrain" ? "terrain" : "structure";
         r.surface = meshPart(tc.walls, p, r.name, fmt::format("{}: {}", (in.buildDir / "mesh").string(), r.key));
+        r.surface.rimIsModelEdge = r.type == "terrain";  // the DEM's extent: flow leaving over it leaves the model
         sc.rigids.push_back(std::move(r));
     }
 

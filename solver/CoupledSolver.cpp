@@ -92,11 +92,12 @@ void CoupledSolver::couple(double dt) {
     grainGrid_.build(G.x, kernel_->support());
     pairs_.build(P.x, sph_.cellGrid(), G.x, *kernel_, true);
     grainPairs_.build(G.x, grainGrid_, G.x, *kernel_, false);
-    coupling::sampleFluidAtGrains(P, pairs_, G, grainPairs_, *kernel_, muOfMaterial_, params_.sampling, sampled_);
+    coupling::sampleFluidAtGrains(P, pairs_, G, grainPairs_, *kernel_, muOfMaterial_, params_.sampling, sampled_,
+                                  &sph_.pairDensities());
     coupling::grainFluidForces(G, sampled_, params_.forces, force_);
     G.fExt = force_;
     if (params_.forces.reaction)
-        coupling::addReactionToFluid(P, pairs_, grainGrid_, sampled_, force_, reactionSum_, P.a);
+        coupling::addReactionToFluid(P, pairs_, grainGrid_, sampled_, force_, reactionSum_, P.a, &sph_.pairDensities());
     stepCap_ = dragRelaxationCap();
     sph_.setStepCap(stepCap_);
     times_.dem += t1 - t0;

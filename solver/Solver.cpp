@@ -73,14 +73,16 @@ std::vector<double> Solver::particleVolumes() const {
     return v;
 }
 
-void Solver::prepare() {
+void Solver::prepare(bool resuming) {
     const std::size_t n = particles_.size();
     for (std::size_t i = 0; i < n; ++i) {
         const int mat = particles_.material[i];
         if (mat < 0 || mat >= static_cast<int>(materials_.size()))
             throw InputError(fmt::format("particle {}: material index {} out of range (have {} materials)", i, mat,
                                          materials_.size()));
-        if (!(particles_.m[i] > 0.0) || !(particles_.rho[i] > 0.0))
+        // A run's own state may hold a continuity density <= 0 (a lone particle with the
+        // density floor, DensityFloor.hpp): only a start needs rho > 0.
+        if (!(particles_.m[i] > 0.0) || !(resuming || particles_.rho[i] > 0.0))
             throw InputError(fmt::format("particle {}: mass and density must be > 0", i));
         if (config_.dim == 2 && (particles_.x[i].y() != 0.0 || particles_.v[i].y() != 0.0))
             throw InputError(fmt::format("particle {}: a 2D run needs y = 0 and v_y = 0", i));
@@ -122,7 +124,7 @@ void Solver::prepare() {
 }
 
 void Solver::initialize() {
-    prepare();
+    prepare(false);
     state_ = SolverState{};
     state_.partForces.assign(partNames_.size(), Vec3::Zero());
     updateNeighbours();
@@ -135,7 +137,7 @@ void Solver::initialize() {
 }
 
 void Solver::resume(const SolverState& state) {
-    prepare();
+    prepare(true);
     state_ = state;
     state_.partForces.resize(partNames_.size(), Vec3::Zero());
     updatePressure();  // p is restored already; this refills the sound speeds the step limit reads
@@ -180,12 +182,17 @@ StepLimit Solver::chooseTimeStep() const {
     for (std::int64_t i = 0; i < n; ++i) {
         const MaterialParams& mat = materials_[P.material[i]];
         double c = soundSpeed_[i];  // updatePressure's, for this very density
+        // At the pair density, like the sound speed (DensityFloor.hpp): a lone particle's
+        // continuity density falls towards 0 and below (the Yohutagawa splash over the
+        // check dam reached 0.13 kg/m^3, then -1.3), which took the shear-wave speed
+        // sqrt(4 G / 3 rho) to 7.8 km/s and cut the step 20-fold (or to NaN, ignored).
+        const double rho = rhoPair_[i];
         if (mat.model == MaterialModel::ElasticPlasticHydro)  // shear waves stiffen the solid
-            c = std::sqrt(c * c + 4.0 / 3.0 * mat.shear_modulus / P.rho[i]);
+            c = std::sqrt(c * c + 4.0 / 3.0 * mat.shear_modulus / rho);
         cMax = std::max(cMax, c);
         vMax = std::max(vMax, P.v[i].norm());
         aMax = std::max(aMax, P.a[i].norm());
-        nuMax = std::max(nuMax, P.muEff[i] / P.rho[i]);
+        nuMax = std::max(nuMax, P.muEff[i] / rho);
     }
     return sabo::solver::chooseTimeStep(
         {kernel_.h(), config_.cfl, cMax, vMax, aMax, nuMax, dtContact_, std::min(config_.dt_max, stepCap_)});

@@ -91,11 +91,15 @@ public:
     double time() const { return state_.time; }
     std::int64_t stepCount() const { return state_.step; }
     const SolverState& state() const { return state_; }
+    // Density of each particle in the pair terms: rho at least its material's floor
+    // (DensityFloor.hpp), current after step() and initialize(); what outside forces on the
+    // particles (the grains' coupling) should weigh volumes m/rho with.
+    const std::vector<double>& pairDensities() const { return rhoPair_; }
     // Pair interactions visited in the last rates pass (for throughput figures).
     std::int64_t lastPairCount() const { return lastPairs_; }
 
 private:
-    void prepare();  // shared by initialize() and resume()
+    void prepare(bool resuming);  // shared by initialize() and resume()
 
     // Sub-steps of step(), in order.
     StepLimit chooseTimeStep() const;

@@ -18,7 +18,8 @@ namespace sabo::solver::coupling {
 
 void sampleFluidAtGrains(const Particles& fluid, const KernelPairs& pairs, const dem::Grains& grains,
                          const KernelPairs& grainPairs, const Kernel& kernel, const std::vector<double>& muOfMaterial,
-                         const SamplingParams& params, FluidAtGrains& out) {
+                         const SamplingParams& params, FluidAtGrains& out, const std::vector<double>* fluidRho) {
+    const std::vector<double>& rhoA = fluidRho ? *fluidRho : fluid.rho;
     const std::size_t n = grains.size();
     for (auto* f : {&out.shepard, &out.porosity, &out.rho, &out.mu, &out.pressure}) f->assign(n, 0.0);
     out.velocity.assign(n, Vec3::Zero());
@@ -27,7 +28,7 @@ void sampleFluidAtGrains(const Particles& fluid, const KernelPairs& pairs, const
     // Each SPH particle is a neighbour of many grains (up to ~30 at the Yohutagawa main resolution).
     std::vector<double>& volume = out.fluidVolume;
     volume.resize(fluid.size());
-    forEachParticle(fluid.size(), [&](std::size_t a) { volume[a] = fluid.m[a] / fluid.rho[a]; });
+    forEachParticle(fluid.size(), [&](std::size_t a) { volume[a] = fluid.m[a] / rhoA[a]; });
     dem::forEachGrain(n, [&](std::size_t k) {
         const Vec3& xk = grains.x[k];
         double solid = 0.0;
@@ -45,7 +46,7 @@ void sampleFluidAtGrains(const Particles& fluid, const KernelPairs& pairs, const
             const std::uint32_t a = near.j[i];
             const double w = volume[a] * near.W[i];
             s += w;
-            rho += w * fluid.rho[a];
+            rho += w * rhoA[a];
             mu += w * muOfMaterial[fluid.material[a]];
             p += w * fluid.p[a];
             u += w * fluid.v[a];

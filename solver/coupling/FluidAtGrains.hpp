@@ -54,9 +54,14 @@ inline double lonePorosity(const Kernel& kernel, double diameter) {
 // true)); grainPairs: the grains around each grain (build(grains.x, grid, grains.x, kernel, _)).
 // muOfMaterial: dynamic viscosity of each SPH material index, Pa s. Only the linear fit
 // accumulates its 4 x 4 moment matrix (the Shepard difference needs none).
+// fluidRho: the densities rho_a of the volumes m_a/rho_a and of the sampled density, one per
+// fluid particle; null: fluid.rho. A run passes the solver's pair densities
+// (Solver::pairDensities, DensityFloor.hpp): a lone splash particle's continuity density
+// falls through 0, and with it the Yohutagawa grain flying over the check dam summed
+// S_k = -2.0 ... -0.02 (0.23 with the floor) and got a drag and a reaction of 1/S_k (66.2 s).
 void sampleFluidAtGrains(const Particles& fluid, const KernelPairs& pairs, const dem::Grains& grains,
                          const KernelPairs& grainPairs, const Kernel& kernel, const std::vector<double>& muOfMaterial,
-                         const SamplingParams& params, FluidAtGrains& out);
+                         const SamplingParams& params, FluidAtGrains& out, const std::vector<double>* fluidRho = nullptr);
 
 // The same, finding the pairs on sphGrid (built on fluid.x) and grainGrid (on grains.x)
 // first: for tests and one-off calls.

@@ -24,7 +24,8 @@ void grainFluidForces(const dem::Grains& grains, const FluidAtGrains& fluid, con
 
 void addReactionToFluid(const Particles& fluid, const KernelPairs& pairs, const CellGrid& grainGrid,
                         const FluidAtGrains& sampled, const std::vector<Vec3>& force, std::vector<Vec3>& sum,
-                        std::vector<Vec3>& accel) {
+                        std::vector<Vec3>& accel, const std::vector<double>* fluidRho) {
+    const std::vector<double>& rhoA = fluidRho ? *fluidRho : fluid.rho;
     sum.assign(fluid.size(), Vec3::Zero());
     for (const std::uint32_t k : grainGrid.order()) {
         if (!(sampled.shepard[k] > 0.0)) continue;
@@ -34,7 +35,7 @@ void addReactionToFluid(const Particles& fluid, const KernelPairs& pairs, const 
         for (std::uint32_t i = 0; i < near.count; ++i) sum[near.j[i]] -= f * (near.W[i] / shepard);
     }
     // (m_a/rho_a) W / (m_a S_k) = W / (rho_a S_k)
-    forEachParticle(fluid.size(), [&](std::size_t a) { accel[a] += sum[a] / fluid.rho[a]; });
+    forEachParticle(fluid.size(), [&](std::size_t a) { accel[a] += sum[a] / rhoA[a]; });
 }
 
 }  // namespace sabo::solver::coupling

@@ -30,8 +30,9 @@ void grainFluidForces(const dem::Grains& grains, const FluidAtGrains& fluid, con
 // count; `sum` is scratch (resized to the fluid). The scatter runs on one thread: one pass
 // over the pairs with their kernel values, cheaper than the ~150 grain candidates per fluid
 // particle a grid walk from the fluid side tested.
+// fluidRho: the densities the sampling used (sampleFluidAtGrains; null: fluid.rho).
 void addReactionToFluid(const Particles& fluid, const KernelPairs& pairs, const CellGrid& grainGrid,
                         const FluidAtGrains& sampled, const std::vector<Vec3>& force, std::vector<Vec3>& sum,
-                        std::vector<Vec3>& accel);
+                        std::vector<Vec3>& accel, const std::vector<double>* fluidRho = nullptr);
 
 }  // namespace sabo::solver::coupling

@@ -7,6 +7,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "solver/core/SoftConstraintStep.hpp"
 #include "solver/dem/GrainContact.hpp"
 #include "solver/dem/GrainLoop.hpp"
 #include "terrain/Error.hpp"
@@ -91,7 +92,7 @@ void DemStepper::admitNewGrains() {
 
 DemState DemStepper::state() const {
     return {time_, substeps_, rebuilds_, forcesValid_, xAtBuild_, neighbourStart_, neighbours_, partForce_,
-            history_.committed()};
+            history_.committed(), contactSubstep_};
 }
 
 void DemStepper::resume(const DemState& s) {
@@ -107,6 +108,7 @@ void DemStepper::resume(const DemState& s) {
     neighbourStart_ = s.neighbourStart;
     neighbours_ = s.neighbours;
     partForce_ = s.partForce;
+    contactSubstep_ = s.contactSubstep;  // 0 from an older checkpoint: set by the next advance
     history_.restore(s.history);
     // The cell grid is only read when the lists are rebuilt, which rebuilds it first.
 }
@@ -143,6 +145,10 @@ int DemStepper::advance(double dt, int substeps) {
         n = std::isfinite(c) ? std::max(1, static_cast<int>(std::ceil(dt / c * (1.0 - 1e-12)))) : 1;
     }
     const double h = dt / n;
+    // The soft constraint's sub-step (SoftConstraintStep.hpp): with h itself, a 20-fold cut
+    // of the SPH step gave the grains resting on the terrain 400 times their wall stiffness
+    // at unchanged overlap.
+    contactSubstep_ = soft_constraint::nextStep(contactSubstep_, h);
     if (!forcesValid_) {  // first pass: no old rate to predict the velocities with
         vNow_ = grains_.v;
         wNow_ = grains_.w;
@@ -227,12 +233,12 @@ void DemStepper::rebuildNeighboursIfNeeded(double moved2) {
     ++rebuilds_;
 }
 
-double DemStepper::wallStiffness(std::size_t wall, int triangle, std::size_t i, double h) const {
+double DemStepper::wallStiffness(std::size_t wall, int triangle, std::size_t i) const {
     const DemWallParams& p = params_.wall;
     if (p.stiffness > 0.0) return p.stiffness;
     const RigidSurface& s = walls_[wall];
     const double segment = p.penalty_alpha * bulk_[grains_.material[i]] * s.triangleArea(triangle) / s.triangleMaxEdge(triangle);
-    return std::max(segment, p.sofscl * grains_.m[i] / (h * h));
+    return std::max(segment, p.sofscl * grains_.m[i] / (contactSubstep_ * contactSubstep_));
 }
 
 void DemStepper::computeForces(double h) {
@@ -288,7 +294,7 @@ bool DemStepper::contactPass(double h) {
                 if (!(overlap > 0.0)) return;
                 const int part = wallPartOffset_[w] + hit.part;
                 ContactCoefficients c;
-                c.kn = wallStiffness(w, hit.triangle, i, h);
+                c.kn = wallStiffness(w, hit.triangle, i);
                 c.etan = dampingCoefficient(zw, G.m[i], c.kn);
                 c.ks = P.wall.sheark * c.kn;
                 c.etas = dampingCoefficient(zw, G.m[i], c.ks);

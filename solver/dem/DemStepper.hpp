@@ -36,6 +36,9 @@ struct DemState {
     std::vector<std::uint32_t> neighbourStart, neighbours;  // the Verlet lists (CSR)
     std::vector<Vec3> partForce;                            // N, mean over the last advance
     ContactHistory::Rows history;
+    // s, the wall contact's soft-constraint sub-step dt_c (SoftConstraintStep.hpp); 0
+    // before the first advance.
+    double contactSubstep = 0.0;
 };
 
 class DemStepper {
@@ -62,7 +65,8 @@ public:
     void admitNewGrains();
 
     // Shortest undamped contact duration any contact can have (a bound over all pairs and
-    // walls; the soft-constraint wall stiffness scales with the step and is always stable),
+    // walls; the soft-constraint wall stiffness scales with dt_c >= the sub-step and is
+    // stable at any shorter one),
     // and the largest stable sub-step step_fraction x t_c, s.
     double contactDuration() const { return contactDuration_; }
     double criticalStep() const { return params_.step_fraction * contactDuration_; }
@@ -87,7 +91,7 @@ private:
     bool contactPass(double h);  // false if a history row overflowed
     void kick(double h);
     double kickDrift(double kickH, double h);  // returns the largest squared move since the build
-    double wallStiffness(std::size_t wall, int triangle, std::size_t i, double h) const;
+    double wallStiffness(std::size_t wall, int triangle, std::size_t i) const;  // soft part at contactSubstep_
     double estimateContactDuration() const;
 
     DemParams params_;
@@ -113,7 +117,7 @@ private:
     std::vector<int> wallHitPart_;
     std::vector<Vec3> wallHitForce_;
 
-    double contactDuration_ = 0.0, time_ = 0.0;
+    double contactDuration_ = 0.0, time_ = 0.0, contactSubstep_ = 0.0;
     std::int64_t substeps_ = 0, rebuilds_ = 0;
     bool ready_ = false, forcesValid_ = false;
 };

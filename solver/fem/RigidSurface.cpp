@@ -89,16 +89,24 @@ bool RigidSurface::hitTriangle(const Vec3& p, int t, double radius, SurfaceHit& 
     out.triangle = t;
     out.part = mesh_.part[t];
     const Vec3* pseudo = &bound_[t].normal;
+    bool rim = false;  // the closest feature lies on the open rim of the surface
     switch (cp.feature) {
         case TriangleFeature::Face: break;
-        case TriangleFeature::EdgeAB: pseudo = &edgeNormal_[3 * t]; break;
-        case TriangleFeature::EdgeBC: pseudo = &edgeNormal_[3 * t + 1]; break;
-        case TriangleFeature::EdgeCA: pseudo = &edgeNormal_[3 * t + 2]; break;
-        case TriangleFeature::VertexA: pseudo = &vertexNormal_[tri[0]]; break;
-        case TriangleFeature::VertexB: pseudo = &vertexNormal_[tri[1]]; break;
-        case TriangleFeature::VertexC: pseudo = &vertexNormal_[tri[2]]; break;
+        case TriangleFeature::EdgeAB: pseudo = &edgeNormal_[3 * t], rim = edgeOnRim_[3 * t]; break;
+        case TriangleFeature::EdgeBC: pseudo = &edgeNormal_[3 * t + 1], rim = edgeOnRim_[3 * t + 1]; break;
+        case TriangleFeature::EdgeCA: pseudo = &edgeNormal_[3 * t + 2], rim = edgeOnRim_[3 * t + 2]; break;
+        case TriangleFeature::VertexA: pseudo = &vertexNormal_[tri[0]], rim = nodeOnRim_[tri[0]]; break;
+        case TriangleFeature::VertexB: pseudo = &vertexNormal_[tri[1]], rim = nodeOnRim_[tri[1]]; break;
+        case TriangleFeature::VertexC: pseudo = &vertexNormal_[tri[2]], rim = nodeOnRim_[tri[2]]; break;
     }
-    const bool behind = d.dot(*pseudo) < 0.0;
+    // A point whose closest feature is on the model's edge lies beyond the terrain, which
+    // has no inside there: never behind it. (The pseudo-normal test called a point beyond
+    // the terrain's edge and below its plane penetrated, as deep as its distance from the
+    // edge, and the penalty threw the Yohutagawa particles that left the DEM over its south
+    // edge back at 280-510 m/s.) A container's wall tops keep the test: water running up a
+    // wall above its top is held in, and once outside a one-sided wall it would be thrown
+    // back through it (V5's open tank).
+    const bool behind = !rim && d.dot(*pseudo) < 0.0;
     out.distance = behind ? -dist : dist;
     if (dist > 0.0)
         out.normal = behind ? Vec3(-d / dist) : Vec3(d / dist);
@@ -132,11 +140,17 @@ void RigidSurface::buildPseudoNormals() {
     std::sort(edges.begin(), edges.end(),
               [](const Edge& a, const Edge& b) { return a.key != b.key ? a.key < b.key : a.slot < b.slot; });
     edgeNormal_.resize(3 * nt);
+    edgeOnRim_.assign(3 * nt, 0);
+    nodeOnRim_.assign(mesh_.nodes.size(), 0);
     for (std::size_t first = 0; first < edges.size();) {
         std::size_t last = first;
         Vec3 sum = Vec3::Zero();
         for (; last < edges.size() && edges[last].key == edges[first].key; ++last) sum += bound_[edges[last].slot / 3].normal;
         for (std::size_t e = first; e < last; ++e) edgeNormal_[edges[e].slot] = sum;
+        if (last - first == 1 && mesh_.rimIsModelEdge) {  // an edge of one triangle: the model's edge
+            edgeOnRim_[edges[first].slot] = 1;
+            nodeOnRim_[edges[first].key >> 32] = nodeOnRim_[edges[first].key & 0xffffffffu] = 1;
+        }
         first = last;
     }
 }

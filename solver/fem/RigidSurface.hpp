@@ -15,6 +15,9 @@ namespace sabo::solver {
 // Nearest feature of one part of a surface to a query point.
 // The sign of `distance` uses the pseudo-normal of the closest feature (face, edge or
 // vertex), which classifies points correctly even where the closest point is an edge.
+// On a surface whose rim is the model's edge (TriangleSurface::rimIsModelEdge, a terrain),
+// a point whose closest feature lies on that rim (an edge of a single triangle, or a node
+// on one) is beyond the surface and never counts as behind.
 struct SurfaceHit {
     int triangle = -1;
     int part = -1;
@@ -143,6 +146,8 @@ private:
     std::vector<Corners> corner_;
     std::vector<Vec3> edgeNormal_;    // 3 per triangle (ab, bc, ca): sum of adjacent face normals
     std::vector<Vec3> vertexNormal_;  // per node: angle-weighted sum of incident face normals
+    // 3 per triangle / per node: on an edge of one triangle (all 0 unless rimIsModelEdge)
+    std::vector<std::uint8_t> edgeOnRim_, nodeOnRim_;
     std::vector<double> area_, maxEdge_;
     Vec3 origin_;
     double bin_ = 1.0, radius_ = 0.0;

@@ -24,6 +24,11 @@ struct TriangleSurface {
     Vec3 spinOmega = Vec3::Zero();   // rad/s, along the axis
     Vec3 velocityAt(const Vec3& x) const { return spinOmega.cross(x - spinCenter); }
     bool spinning() const { return spinOmega.squaredNorm() > 0.0; }
+    // The open rim (edges of one triangle) is the edge of the model, as a terrain mesh's
+    // boundary is: beyond it there is no inside, and a point there is never behind the
+    // surface (RigidSurface.hpp). False (a container's wall tops): such a point counts as
+    // behind by the pseudo-normal test, as everywhere else.
+    bool rimIsModelEdge = false;
 
     // Throws sabo::InputError naming `where`, the triangle and the bad index or shape.
     void validate(const std::string& where) const;

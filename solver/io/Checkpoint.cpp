@@ -59,6 +59,7 @@ void writeGrains(const hdf5::Group& root, const GrainCheckpoint& c) {
     dg.setAttribute("rebuilds", d.rebuilds);
     dg.setAttribute("forces_valid", std::int64_t(d.forcesValid));
     dg.setAttribute("step_cap", c.stepCap);
+    dg.setAttribute("contact_substep", d.contactSubstep);
     dg.setAttribute("history_capacity", std::int64_t(d.history.capacity));
     writeVec3s(dg, "x_at_build", d.xAtBuild);
     dg.write("neighbour_start", convert<std::int64_t>(d.neighbourStart));
@@ -87,6 +88,7 @@ GrainCheckpoint readGrains(const hdf5::Group& root) {
     d.rebuilds = dg.intAttribute("rebuilds");
     d.forcesValid = dg.intAttribute("forces_valid") != 0;
     c.stepCap = dg.doubleAttribute("step_cap");
+    if (dg.hasAttribute("contact_substep")) d.contactSubstep = dg.doubleAttribute("contact_substep");  // else older
     d.history.capacity = static_cast<int>(dg.intAttribute("history_capacity"));
     d.xAtBuild = readVec3s(dg, "x_at_build");
     d.neighbourStart = convert<std::uint32_t>(dg.read<std::int64_t>("neighbour_start"));

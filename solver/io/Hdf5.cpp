@@ -224,6 +224,8 @@ Handle Group::openAttribute(const std::string& name) const {
     return {check(H5Aopen(h_.id(), name.c_str(), H5P_DEFAULT), w, "cannot open attribute"), Handle::Kind::Attribute};
 }
 
+bool Group::hasAttribute(const std::string& name) const { return H5Aexists(h_.id(), name.c_str()) > 0; }
+
 double Group::doubleAttribute(const std::string& name) const {
     Handle a = openAttribute(name);
     double v = 0;

@@ -88,6 +88,7 @@ public:
     void setAttribute(const std::string& name, std::int64_t value) const;
     void setAttribute(const std::string& name, const std::string& value) const;
     void setAttribute(const std::string& name, const std::vector<double>& value) const;
+    bool hasAttribute(const std::string& name) const;
     double doubleAttribute(const std::string& name) const;
     std::int64_t intAttribute(const std::string& name) const;
     std::string stringAttribute(const std::string& name) const;
