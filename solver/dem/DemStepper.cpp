@@ -55,7 +55,7 @@ void DemStepper::initialize() {
     checkGrains(0);
     rMax_ = G.maxRadius();
     skin_ = params_.skin * rMax_;
-    wallQuery_ = rMax_ > 0.0 ? rMax_ : 1.0;
+    wallQuery_ = rMax_ > 0.0 ? rMax_ + 0.5 * skin_ : 1.0;  // wall candidates: R + skin/2
     walls_.clear();
     for (std::size_t w = 0; w < pendingWalls_.size(); ++w) walls_.emplace_back(pendingWalls_[w], wallQuery_, pendingWhere_[w]);
     partForce_.assign(partNames_.size(), Vec3::Zero());
@@ -110,6 +110,7 @@ void DemStepper::resume(const DemState& s) {
     partForce_ = s.partForce;
     contactSubstep_ = s.contactSubstep;  // 0 from an older checkpoint: set by the next advance
     history_.restore(s.history);
+    buildWallCandidates();  // for the restored xAtBuild_
     // The cell grid is only read when the lists are rebuilt, which rebuilds it first.
 }
 
@@ -231,6 +232,30 @@ void DemStepper::rebuildNeighboursIfNeeded(double moved2) {
     });
     xAtBuild_ = G.x;
     ++rebuilds_;
+    buildWallCandidates();
+}
+
+void DemStepper::buildWallCandidates() {
+    const Grains& G = grains_;
+    const std::size_t n = G.size();
+    const double halfSkin = 0.5 * skin_;
+    wallCandidatesValid_ = xAtBuild_.size() == n && G.maxRadius() + halfSkin <= wallQuery_;
+    if (!wallCandidatesValid_) return;  // grains admitted beyond the binned radius: search the bins
+    wallCandidates_.resize(walls_.size());
+    for (std::size_t w = 0; w < walls_.size(); ++w) {
+        WallCandidates& c = wallCandidates_[w];
+        c.count.resize(n);
+        for (;;) {
+            c.triangles.resize(n * c.stride);
+            forEachGrain(n, [&](std::size_t i) {
+                c.count[i] = walls_[w].candidatesNear(xAtBuild_[i], G.radius[i], halfSkin,
+                                                      c.triangles.data() + i * c.stride, c.stride);
+            });
+            const std::uint32_t most = n == 0 ? 0 : *std::max_element(c.count.begin(), c.count.end());
+            if (most <= c.stride) break;
+            c.stride = most + most / 4 + 1;  // a list overflowed: grow with margin and redo (rare)
+        }
+    }
 }
 
 double DemStepper::wallStiffness(std::size_t wall, int triangle, std::size_t i) const {
@@ -289,7 +314,7 @@ bool DemStepper::contactPass(double h) {
             ++grainContacts;
         }
         for (std::size_t w = 0; w < walls_.size(); ++w) {
-            walls_[w].forEachPartHit(G.x[i], ri, [&](const SurfaceHit& hit) {
+            auto touch = [&](const SurfaceHit& hit) {
                 const double overlap = ri - hit.distance;
                 if (!(overlap > 0.0)) return;
                 const int part = wallPartOffset_[w] + hit.part;
@@ -319,7 +344,14 @@ bool DemStepper::contactPass(double h) {
                 wallHitPart_[i * maxWallHits + wallHits] = part;
                 wallHitForce_[i * maxWallHits + wallHits] = res.force;
                 ++wallHits;
-            });
+            };
+            if (wallCandidatesValid_) {
+                const WallCandidates& c = wallCandidates_[w];
+                const std::uint32_t* first = c.triangles.data() + i * c.stride;
+                walls_[w].forEachPartHitAmong(G.x[i], ri, first, first + c.count[i], touch);
+            } else {
+                walls_[w].forEachPartHit(G.x[i], ri, touch);
+            }
         }
         G.f[i] = f;
         G.torque[i] = tq;

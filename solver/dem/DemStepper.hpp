@@ -108,6 +108,18 @@ private:
     CellGrid grid_;
     std::vector<std::uint32_t> neighbourStart_, neighbours_;  // Verlet lists (CSR), rebuilt with the grid
     std::vector<Vec3> xAtBuild_;
+    // Per wall, the triangles that may come within R_i of grain i while it stays within skin/2
+    // of xAtBuild_ (RigidSurface::candidatesNear), made with the Verlet lists: the contact pass
+    // then tests a few triangles per grain and sub-step instead of its bin's (a terrain bin
+    // holds tens), with the same hits (RigidSurface's contract: they depend on the position
+    // alone). The walls are binned for R_max + skin/2 so that the lists can be made.
+    struct WallCandidates {
+        std::vector<std::uint32_t> triangles, count;  // grain i: triangles[i * stride ..], count[i]
+        std::uint32_t stride = 16;
+    };
+    std::vector<WallCandidates> wallCandidates_;
+    bool wallCandidatesValid_ = false;
+    void buildWallCandidates();
     std::vector<Vec3> vNow_, wNow_;  // velocities predicted at the force time (GrainContact.hpp)
     double rMax_ = 0.0, skin_ = 0.0, wallQuery_ = 0.0;
     std::size_t admitted_ = 0;  // grains known to the history and wall-hit buffers
