@@ -21,8 +21,10 @@
 #include <omp.h>
 #include <spdlog/spdlog.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <optional>
+#include <unistd.h>
 #include <fmt/format.h>
 #include <iostream>
 
@@ -60,7 +62,20 @@ std::filesystem::path outputDir(const CommonOptions& o, const sabo::CaseFile& cf
 
 }  // namespace
 
+// OpenMP threads that wait at a barrier sleep instead of spinning, unless the user chose
+// (OMP_WAIT_POLICY set). libgomp's default spins: on a machine where anything else wants a
+// core (a build, a second run, the test suite's parallel tests) the spinning thread holds
+// it, and the 2-thread Yohutagawa run fell from 169 to 25 steps/s (measured; 70-78% of its
+// time in barrier spin); on an idle machine the two policies ran equally fast (76-78 steps/s
+// both). libgomp reads the variable when it loads, before main, hence the one re-exec.
+void sleepAtOpenMpBarriers(char** argv) {
+    if (std::getenv("OMP_WAIT_POLICY")) return;
+    if (setenv("OMP_WAIT_POLICY", "passive", 1) != 0) return;
+    execv("/proc/self/exe", argv);  // returns only on failure: then run as we are
+}
+
 int main(int argc, char** argv) {
+    sleepAtOpenMpBarriers(argv);
     CLI::App app{"sabo: debris-flow pipeline — build-terrain, simulate, analyse"};
     app.require_subcommand(1);
     bool verbose = false;

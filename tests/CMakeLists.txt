@@ -19,8 +19,11 @@ foreach(module terrain mesh solver pipeline)
     if(module STREQUAL "pipeline")
       add_dependencies(test_${module} pipeline)  # end-to-end tests run the executable
     endif()
+    # Passive OpenMP waits: ctest runs tests side by side, and spinning barrier threads
+    # of one test starve the others (pipeline/main.cpp sleepAtOpenMpBarriers).
     catch_discover_tests(test_${module} TEST_PREFIX "${module}: "
-      WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+      WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
+      PROPERTIES ENVIRONMENT "OMP_WAIT_POLICY=passive")
   endif()
 endforeach()
 
