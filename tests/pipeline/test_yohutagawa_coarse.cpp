@@ -1,13 +1,13 @@
 // The Yohutagawa case end to end at a coarse resolution (issue 5, "Speed": a coarse
 // version of the case runs in the test suite in under 5 minutes and checks invariants):
 // build-terrain on the real points (2 m cells, 4 m mesh), simulate the slurry at L0 = 2 m
-// with the grains at 3 m for the first 20 s of the flow, then analyse. Invariants: mass
+// with the grains at 3 m for the first 66 s of the flow, then analyse. Invariants: mass
 // and count of slurry and grains exactly conserved in every snapshot; no slurry particle
 // or grain centre below the terrain mesh (the lowered bed under the sediment zone) nor off
-// it; grains entrained (some left the sediment zone); the front moves down the valley;
-// analyse reads the run. The physics parameters are the case file's own: only resolution
-// and times change. (The front reaches the check dam, chainage ~750 m, only after ~60 s
-// at this resolution: too long for the suite, so the dam force is printed, not asserted.)
+// it; grains entrained (some left the sediment zone); the flow reaches the check dam
+// (front past chainage 750 m, a force on the dam) and the run survives the impact; analyse
+// reads the run. The physics parameters are the case file's own: only resolution and
+// times change.
 #include "PipelineRun.hpp"
 #include "TestSupport.hpp"
 #include "pipeline/SimulateGeometry.hpp"
@@ -84,7 +84,7 @@ std::vector<double> column(const fs::path& csv, const std::string& name) {
 
 }  // namespace
 
-TEST_CASE("Yohutagawa, coarse, end to end: mass kept, nothing below the terrain, grains entrained, front down the valley",
+TEST_CASE("Yohutagawa, coarse, end to end: mass kept, nothing below the terrain, grains entrained, the flow reaches the check dam",
           "[yohutagawa][e2e]") {
     test::ScratchDir dir("yohutagawa-coarse");
     const fs::path caseFile = test::sourceDir() / "data/yohutagawa/case.toml";
@@ -99,14 +99,15 @@ TEST_CASE("Yohutagawa, coarse, end to end: mass kept, nothing below the terrain,
         INFO(r.log);
         REQUIRE(r.exitCode == 0);
     }
-    constexpr double L0 = 2.0, endTime = 20.0;
+    // The front reaches the dam (chainage ~750 m) at ~61 s at this resolution.
+    constexpr double L0 = 2.0, endTime = 66.0;
     const std::vector<std::string> coarse = {"--set", "seeding.particle_spacing=2", "--set", "seeding.grain_spacing=3",
-                                             "--set", "simulate.end_time=20", "--set", "simulate.output_interval=5",
-                                             "--set", "simulate.probe_interval=1", "--set", "simulate.checkpoint_interval=20"};
-    std::vector<std::string> args = {"simulate", "--case", caseFile.string(), "--out", out.string(), "--threads", "1"};
+                                             "--set", "simulate.end_time=66", "--set", "simulate.output_interval=6",
+                                             "--set", "simulate.probe_interval=1", "--set", "simulate.checkpoint_interval=66"};
+    std::vector<std::string> args = {"simulate", "--case", caseFile.string(), "--out", out.string(), "--threads", "2"};
     args.insert(args.end(), coarse.begin(), coarse.end());
     const auto t0 = std::chrono::steady_clock::now();
-    const Run sim = finish(start(args, dir / "sim.log"), dir / "sim.log", 270);
+    const Run sim = finish(start(args, dir / "sim.log"), dir / "sim.log", 420);
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     INFO(sim.log);
     REQUIRE(sim.exitCode == 0);
@@ -162,7 +163,7 @@ TEST_CASE("Yohutagawa, coarse, end to end: mass kept, nothing below the terrain,
     const auto left = column(run / "probes.csv", "grains_left_sediment");
     const auto front = column(run / "probes.csv", "front_chainage_m");
     std::cout << "Yohutagawa coarse: " << n0 << " SPH + " << g0 << " grains to t = " << summary["end_time_s"]
-              << " s in " << summary["steps"] << " steps, " << wall << " s wall (1 thread); deepest below the terrain "
+              << " s in " << summary["steps"] << " steps, " << wall << " s wall (2 threads); deepest below the terrain "
               << deepest << " m (slurry centres), " << deepestGrain << " m (grain centres); " << off
               << " off the mesh; grains outside the sediment zone at the end " << left.back() << " (most " << *std::max_element(left.begin(), left.end()) << ") of " << g0 << "; front "
               << front.front() << " -> " << front.back() << " m; peak force on the check dam " << damForce
@@ -173,8 +174,11 @@ TEST_CASE("Yohutagawa, coarse, end to end: mass kept, nothing below the terrain,
     CHECK(deepest < 0);
     CHECK(deepestGrain < 0);
     CHECK(*std::max_element(left.begin(), left.end()) > 0);
-    // From the source (chainage ~110 m) well past the head of the transfer zone.
-    CHECK(front.back() > front.front() + 150.0);
+    // From the source (chainage ~110 m) down the valley to the check dam (750 m), which
+    // the flow then pushes on.
+    CHECK(front.front() < 200.0);
+    CHECK(*std::max_element(front.begin(), front.end()) > 750.0);
+    CHECK(damForce > 0.0);
     CHECK(summary["end_time_s"].get<double>() == Approx(endTime).margin(0.01));
 
     // analyse reads the run.
