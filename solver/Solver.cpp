@@ -105,7 +105,7 @@ void Solver::prepare(bool resuming) {
     if (anySpin_) wallVelocity_.assign(n * maxWallHits, Vec3::Zero());
     imageCount_.resize(n);
     imageMask_.resize(n * maxImages);
-    wallCandidates_.resize(walls_.size());
+    wallCandidates_.resize(walls_.size(), CandidateLists(wallCandidateStride));
     wallCacheAt_.clear();  // made afresh at the first findWallHits
     state_.partForces.resize(partNames_.size(), Vec3::Zero());
     // Contact step limit: the segment penalty must stay below leapfrog's stability bound
@@ -259,19 +259,10 @@ void Solver::buildNeighbourLists() {
 // be correct too, only slower).
 void Solver::permuteWallCandidates(const std::vector<std::uint32_t>& order) {
     if (wallCacheAt_.size() != order.size()) return;
-    std::vector<Vec3> at(order.size());
-    for (std::size_t k = 0; k < order.size(); ++k) at[k] = wallCacheAt_[order[k]];
-    wallCacheAt_.swap(at);
-    for (WallCandidates& c : wallCandidates_) {
-        std::vector<std::uint32_t> triangles(c.triangles.size()), count(c.count.size());
-        for (std::size_t k = 0; k < order.size(); ++k) {
-            count[k] = c.count[order[k]];
-            const std::uint32_t* from = c.triangles.data() + std::size_t(order[k]) * c.stride;
-            std::copy(from, from + std::min(count[k], c.stride), triangles.data() + k * c.stride);
-        }
-        c.triangles.swap(triangles);
-        c.count.swap(count);
-    }
+    wallCacheScratch_.resize(order.size());
+    for (std::size_t k = 0; k < order.size(); ++k) wallCacheScratch_[k] = wallCacheAt_[order[k]];
+    wallCacheAt_.swap(wallCacheScratch_);
+    for (CandidateLists& c : wallCandidates_) c.permute(order);
 }
 
 void Solver::findWallHits() {
@@ -279,10 +270,7 @@ void Solver::findWallHits() {
     const std::size_t n = P.size();
     const double R = kernel_.support(), skin = wallSkinFraction * R;
     if (wallCacheAt_.size() != n) wallCacheAt_.assign(n, Vec3::Constant(std::numeric_limits<double>::quiet_NaN()));
-    for (WallCandidates& c : wallCandidates_) {
-        c.triangles.resize(n * c.stride);
-        c.count.resize(n);
-    }
+    for (CandidateLists& c : wallCandidates_) c.resize(n);
     std::int64_t overflowed = 0;
     const auto total = static_cast<std::int64_t>(n);
 #pragma omp parallel for schedule(dynamic, 512) reduction(+ : overflowed) if (total >= parallelMinParticles)
@@ -291,9 +279,8 @@ void Solver::findWallHits() {
         const Vec3 xi = P.x[i];
         if (!((xi - wallCacheAt_[i]).squaredNorm() <= skin * skin)) {  // moved off (or NaN: no list yet)
             for (std::size_t w = 0; w < walls_.size(); ++w) {
-                WallCandidates& c = wallCandidates_[w];
-                c.count[i] = walls_[w].candidatesNear(xi, R, skin, c.triangles.data() + i * c.stride, c.stride);
-                overflowed += c.count[i] > c.stride ? 1 : 0;
+                wallCandidates_[w].make(walls_[w], i, xi, R, skin);
+                overflowed += wallCandidates_[w].overflowed(i) ? 1 : 0;
             }
             wallCacheAt_[i] = xi;
         }
@@ -315,13 +302,7 @@ void Solver::findWallHits() {
                     mine[k].hit.normal.normalize();
                 }
             };
-            const WallCandidates& c = wallCandidates_[w];
-            if (c.count[i] <= c.stride) {
-                const std::uint32_t* first = c.triangles.data() + i * c.stride;
-                walls_[w].forEachPartHitAmong(xi, R, first, first + c.count[i], keep);
-            } else {
-                walls_[w].forEachPartHit(xi, R, keep);
-            }
+            wallCandidates_[w].forEachPartHit(walls_[w], i, xi, R, keep);
         }
         wallHitCount_[i] = std::uint8_t(count);
         if (anySpin_)
@@ -343,10 +324,10 @@ void Solver::findWallHits() {
     // Lists too short for more than 1% of the particles (those used the bins): double them
     // and make all lists afresh at the next step.
     if (overflowed * 100 > total) {
-        for (WallCandidates& c : wallCandidates_)
+        for (CandidateLists& c : wallCandidates_)
             for (std::size_t i = 0; i < n; ++i)
-                if (c.count[i] > c.stride) {
-                    c.stride *= 2;
+                if (c.overflowed(i)) {
+                    c.setStride(2 * c.stride());
                     break;
                 }
         wallCacheAt_.clear();

@@ -23,6 +23,7 @@
 #include "solver/core/SolverConfig.hpp"
 #include "solver/core/TimeStep.hpp"
 #include "solver/coupling/MirrorWall.hpp"
+#include "solver/fem/CandidateLists.hpp"
 #include "solver/fem/RigidSurface.hpp"
 #include "solver/neighbors/CellGrid.hpp"
 #include "solver/sph/DensityFloor.hpp"
@@ -195,15 +196,11 @@ private:
     // candidatesNear). Valid for whatever particle sits at index i while it is within the
     // skin of that point, so the hits equal a fresh bin query's: results never depend on
     // when a list was made (thread count, --resume, reordering).
-    struct WallCandidates {
-        std::uint32_t stride = 32;
-        std::vector<std::uint32_t> triangles;  // stride slots per particle
-        std::vector<std::uint32_t> count;      // > stride: overflowed, the particle asks the bins
-    };
     // Skin / 2h: a larger skin makes the lists less often but longer (each step scans them).
     static constexpr double wallSkinFraction = 0.25;
-    std::vector<WallCandidates> wallCandidates_;  // per wall
-    std::vector<Vec3> wallCacheAt_;               // where the lists were made (NaN: none)
+    static constexpr std::uint32_t wallCandidateStride = 32;  // first length; doubled when short
+    std::vector<CandidateLists> wallCandidates_;  // per wall
+    std::vector<Vec3> wallCacheAt_, wallCacheScratch_;  // where the lists were made (NaN: none)
     void permuteWallCandidates(const std::vector<std::uint32_t>& order);
     std::vector<WallHit> wallHits_;        // maxWallHits slots per particle
     std::vector<std::uint8_t> wallHitCount_;

@@ -243,17 +243,13 @@ void DemStepper::buildWallCandidates() {
     if (!wallCandidatesValid_) return;  // grains admitted beyond the binned radius: search the bins
     wallCandidates_.resize(walls_.size());
     for (std::size_t w = 0; w < walls_.size(); ++w) {
-        WallCandidates& c = wallCandidates_[w];
-        c.count.resize(n);
+        CandidateLists& c = wallCandidates_[w];
         for (;;) {
-            c.triangles.resize(n * c.stride);
-            forEachGrain(n, [&](std::size_t i) {
-                c.count[i] = walls_[w].candidatesNear(xAtBuild_[i], G.radius[i], halfSkin,
-                                                      c.triangles.data() + i * c.stride, c.stride);
-            });
-            const std::uint32_t most = n == 0 ? 0 : *std::max_element(c.count.begin(), c.count.end());
-            if (most <= c.stride) break;
-            c.stride = most + most / 4 + 1;  // a list overflowed: grow with margin and redo (rare)
+            c.resize(n);
+            forEachGrain(n, [&](std::size_t i) { c.make(walls_[w], i, xAtBuild_[i], G.radius[i], halfSkin); });
+            const std::uint32_t most = c.longest();
+            if (most <= c.stride()) break;
+            c.setStride(most + most / 4 + 1);  // a list overflowed: grow with margin and redo (rare)
         }
     }
 }
@@ -345,13 +341,10 @@ bool DemStepper::contactPass(double h) {
                 wallHitForce_[i * maxWallHits + wallHits] = res.force;
                 ++wallHits;
             };
-            if (wallCandidatesValid_) {
-                const WallCandidates& c = wallCandidates_[w];
-                const std::uint32_t* first = c.triangles.data() + i * c.stride;
-                walls_[w].forEachPartHitAmong(G.x[i], ri, first, first + c.count[i], touch);
-            } else {
+            if (wallCandidatesValid_)
+                wallCandidates_[w].forEachPartHit(walls_[w], i, G.x[i], ri, touch);
+            else
                 walls_[w].forEachPartHit(G.x[i], ri, touch);
-            }
         }
         G.f[i] = f;
         G.torque[i] = tq;

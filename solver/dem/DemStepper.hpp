@@ -21,6 +21,7 @@
 #include "solver/dem/ContactHistory.hpp"
 #include "solver/dem/DemParams.hpp"
 #include "solver/dem/Grains.hpp"
+#include "solver/fem/CandidateLists.hpp"
 #include "solver/fem/RigidSurface.hpp"
 #include "solver/neighbors/CellGrid.hpp"
 
@@ -113,11 +114,7 @@ private:
     // then tests a few triangles per grain and sub-step instead of its bin's (a terrain bin
     // holds tens), with the same hits (RigidSurface's contract: they depend on the position
     // alone). The walls are binned for R_max + skin/2 so that the lists can be made.
-    struct WallCandidates {
-        std::vector<std::uint32_t> triangles, count;  // grain i: triangles[i * stride ..], count[i]
-        std::uint32_t stride = 16;
-    };
-    std::vector<WallCandidates> wallCandidates_;
+    std::vector<CandidateLists> wallCandidates_;
     bool wallCandidatesValid_ = false;
     void buildWallCandidates();
     std::vector<Vec3> vNow_, wNow_;  // velocities predicted at the force time (GrainContact.hpp)
