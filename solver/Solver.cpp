@@ -67,11 +67,7 @@ int Solver::addWalls(TriangleSurface surface, const std::string& where) {
     return offset;
 }
 
-std::vector<double> Solver::particleVolumes() const {
-    std::vector<double> v(particles_.size());
-    for (std::size_t i = 0; i < v.size(); ++i) v[i] = particles_.m[i] / pairDensity(i);
-    return v;
-}
+std::vector<double> Solver::particleVolumes() const { return volumesAt(particles_, rhoPair_); }
 
 void Solver::prepare(bool resuming) {
     const std::size_t n = particles_.size();

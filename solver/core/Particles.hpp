@@ -37,4 +37,12 @@ private:
     std::vector<std::int64_t> scratchInt_;
 };
 
+// m_i / rho_i of every particle, m^3: the volume at the densities `rho` (one per particle:
+// p.rho, or the solver's pair densities with the density floor, Solver::particleVolumes).
+inline std::vector<double> volumesAt(const Particles& p, const std::vector<double>& rho) {
+    std::vector<double> v(p.size());
+    for (std::size_t i = 0; i < v.size(); ++i) v[i] = p.m[i] / rho[i];
+    return v;
+}
+
 }  // namespace sabo::solver

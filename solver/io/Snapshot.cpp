@@ -57,13 +57,10 @@ void writeSnapshot(const std::filesystem::path& file, const Particles& p, double
     g.write("contact_force", toFloat3(p.fc).data(), {n, 3});
     g.write("material", p.material);
     g.write("id", p.id);
-    if (volume.empty()) {
-        std::vector<double> v(n);
-        for (std::size_t i = 0; i < n; ++i) v[i] = p.m[i] / p.rho[i];
-        g.write("volume", v);
-    } else {
+    if (volume.empty())
+        g.write("volume", volumesAt(p, p.rho));
+    else
         g.write("volume", volume);
-    }
     f.close();
 }
 
@@ -107,12 +104,10 @@ Snapshot readSnapshot(const std::filesystem::path& file) {
     g.read("material", P.material.data(), {n, 0});
     P.id.resize(n);
     g.read("id", P.id.data(), {n, 0});
-    if (g.exists("volume")) {
+    if (g.exists("volume"))
         scalar("volume", s.volume);
-    } else {
-        s.volume.resize(n);
-        for (std::size_t i = 0; i < n; ++i) s.volume[i] = P.m[i] / P.rho[i];
-    }
+    else
+        s.volume = volumesAt(P, P.rho);
     P.a.assign(n, Vec3::Zero());
     P.drho.assign(n, 0.0);
     P.muEff.assign(n, 0.0);

@@ -25,14 +25,8 @@ solver::Particles layer(double x0, double x1, double y0, double y1, double thick
     return p;
 }
 
-// The volumes Solver::particleVolumes() gives these unthinned particles: m / rho.
-std::vector<double> volumes(const solver::Particles& p) {
-    std::vector<double> v;
-    for (std::size_t k = 0; k < p.size(); ++k) v.push_back(p.m[k] / p.rho[k]);
-    return v;
-}
-
-void sample(HazardMaxima& h, const solver::Particles& p) { h.sample(p, volumes(p)); }
+// At the volumes Solver::particleVolumes() gives these unthinned particles: m / rho.
+void sample(HazardMaxima& h, const solver::Particles& p) { h.sample(p, solver::volumesAt(p, p.rho)); }
 }  // namespace
 
 TEST_CASE("hazard maxima: a layer gives its thickness and speed, maxima keep the largest instant", "[hazard]") {
