@@ -84,7 +84,7 @@ std::vector<ParamSpec> simulateParameters() {
         {.key = "simulate.contact.sofscl", .type = T::Number, .defaultValue = c.contact.sofscl, .min = 0, .max = 1,
          .doc = "Soft-constraint scale: contact stiffness at least SOFSCL m / dt^2."},
         {.key = "simulate.contact.friction", .type = T::Number, .defaultValue = c.contact.friction, .min = 0,
-         .max = 2, .doc = "Coulomb friction coefficient between particles and walls."},
+         .max = 2, .doc = "Coulomb friction coefficient between fluid particles and walls: tangential force at most mu N, N the wall's whole normal push (mirror images and penalty)."},
         {.key = "simulate.contact.no_slip", .type = T::Boolean, .defaultValue = c.contact.no_slip,
          .doc = "No-slip walls for the fluid: mirror images carry 2 v_wall - v in the viscous terms (Adami et al. "
                 "2012); false: free slip."},

@@ -8,6 +8,7 @@
 #include <spdlog/spdlog.h>
 
 #include "solver/coupling/SurfaceContact.hpp"
+#include "solver/coupling/WallFriction.hpp"
 #include "solver/coupling/MirrorWall.hpp"
 #include "solver/sph/ArtificialViscosity.hpp"
 #include "solver/sph/BinghamViscosity.hpp"
@@ -580,8 +581,9 @@ void Solver::computeRates() {
     lastPairs_ = total;
 }
 
-// Wall forces on each particle: the mirror images behind the walls (computeRates) and
-// the penalty contact that keeps particles out (PHYSICS.md 5).
+// Wall forces on each particle: the mirror images behind the walls (computeRates), the
+// penalty contact that keeps particles out, and Coulomb friction on their sum's normal
+// part (PHYSICS.md 5).
 // Their reactions go to the wall parts.
 void Solver::contactWalls(double dt) {
     Particles& P = particles_;
@@ -598,8 +600,11 @@ void Solver::contactWalls(double dt) {
             // The slot held the mirror images' force (computeRates); it now holds the
             // hit's whole force, summed into the parts below.
             const auto& [hit, w] = wallHits_[slot];
-            wallForce_[slot] += surface_contact::force(walls_[w], hit, slave, dt, config_.contact);
-            f += wallForce_[slot];
+            Vec3& fw = wallForce_[slot];
+            fw += surface_contact::force(walls_[w], hit, slave, dt, config_.contact);
+            fw += wall_friction::coulomb(slave.v, hit.normal, fw.dot(hit.normal), P.m[i], dt,
+                                         config_.contact.friction);
+            f += fw;
         }
         // Plane flow: rounding in the closest point must not push y off 0 (a 2D run
         // with y != 0 cannot be resumed; tests/solver/test_io.cpp checkpoint test).

@@ -18,13 +18,7 @@ Vec3 force(const RigidSurface& s, const SurfaceHit& hit, const Slave& p, double 
     const double eta = 2.0 * c.damping_ratio * std::sqrt(p.m * k);
     const double vn = p.v.dot(hit.normal);
     const double fn = std::max(0.0, -k * gap - eta * vn);
-    Vec3 f = fn * hit.normal;
-    if (c.friction > 0.0 && fn > 0.0) {
-        const Vec3 vt = p.v - vn * hit.normal;
-        const double vtn = vt.norm();
-        if (vtn > 0.0) f -= std::min(c.friction * fn, p.m * vtn / dt) * (vt / vtn);
-    }
-    return f;
+    return fn * hit.normal;
 }
 
 }  // namespace sabo::solver::surface_contact
