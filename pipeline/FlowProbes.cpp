@@ -63,7 +63,7 @@ std::vector<std::string> FlowProbes::columns() const {
 }
 
 std::vector<double> FlowProbes::sample(const solver::Particles& p, const std::vector<double>& volume,
-                                       const solver::dem::Grains& g, double fastest) const {
+                                       const solver::dem::Grains& g, std::size_t released, double fastest) const {
     std::vector<double> out;
     out.push_back(fastest);
     if (thalweg_) {
@@ -74,10 +74,11 @@ std::vector<double> FlowProbes::sample(const solver::Particles& p, const std::ve
         o.maxOffset = kFrontCorridor;
         out.push_back(analysis::frontChainage(*thalweg_, plan, o));
     }
-    // The sediment grains are the run's last ones, in seeding order.
-    const std::size_t first = g.size() >= seededInside_.size() ? g.size() - seededInside_.size() : 0;
-    if (grains_ && g.size() < seededInside_.size())
+    // The sediment grains are the run's last ones, in seeding order: ids first ... released - 1.
+    if (grains_ && released < seededInside_.size())
         throw std::logic_error("FlowProbes: the run has fewer grains than the sediment zones seeded");
+    const std::int64_t first = std::int64_t(released) - std::int64_t(seededInside_.size());
+    auto sediment = [&](std::size_t k) { return g.id[k] >= first && g.id[k] < std::int64_t(released); };
     std::vector<analysis::MonitorSample> at;
     for (const auto& m : monitors_) {
         analysis::Spheres slurry, bed;
@@ -88,8 +89,8 @@ std::vector<double> FlowProbes::sample(const solver::Particles& p, const std::ve
                 slurry.radius.push_back(0.5 * std::cbrt(volume[i]));
             }
         if (grains_)
-            for (std::size_t k = first; k < g.size(); ++k)
-                if (std::hypot(g.x[k].x() - m.at.x, g.x[k].y() - m.at.y) <= radius_)
+            for (std::size_t k = 0; k < g.size(); ++k)
+                if (sediment(k) && std::hypot(g.x[k].x() - m.at.x, g.x[k].y() - m.at.y) <= radius_)
                     bed.centre.push_back({g.x[k].x(), g.x[k].y(), g.x[k].z()}), bed.radius.push_back(g.radius[k]);
         at.push_back(analysis::monitorSample(0.0, bed, slurry, {m.at.x, m.at.y}, radius_, m.initialBed, m.bedBottom));
     }
@@ -97,8 +98,10 @@ std::vector<double> FlowProbes::sample(const solver::Particles& p, const std::ve
     if (grains_) {
         for (const auto& s : at) out.push_back(s.erosionDepth);
         std::size_t stayed = 0;
-        for (std::size_t k = 0; k < seededInside_.size(); ++k)
-            if (seededInside_[k] && insideAny(sedimentRings_, {g.x[first + k].x(), g.x[first + k].y()})) ++stayed;
+        for (std::size_t k = 0; k < g.size(); ++k)
+            if (sediment(k) && seededInside_[std::size_t(g.id[k] - first)] &&
+                insideAny(sedimentRings_, {g.x[k].x(), g.x[k].y()}))
+                ++stayed;
         out.push_back(static_cast<double>(seededInsideCount_ - stayed));
     }
     return out;

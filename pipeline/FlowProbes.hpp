@@ -25,10 +25,12 @@ public:
 
     std::vector<std::string> columns() const;
     // volume: each particle's volume, m^3 (Solver::particleVolumes()); g: the run's grains
-    // (ignored without grainsSimulated); fastest: the largest particle speed (m/s), which
-    // the run computes once per row for its Mach check too.
+    // (ignored without grainsSimulated), released: how many it started with (in g plus the
+    // outflow: the sediment grains are those with the last ids, whichever have left);
+    // fastest: the largest particle speed (m/s), which the run computes once per row for
+    // its Mach check too. A sediment grain that left through the outflow has left its zone.
     std::vector<double> sample(const solver::Particles& p, const std::vector<double>& volume,
-                               const solver::dem::Grains& g, double fastest) const;
+                               const solver::dem::Grains& g, std::size_t released, double fastest) const;
 
 private:
     struct Monitor {

@@ -133,8 +133,8 @@ int simulate(const CaseFile& cf, const SimulateOptions& o) {
     std::optional<io::GrainSnapshotSeries> grainSeries;  // same index and times as `series`
     if (hasGrains) grainSeries.emplace(dir, sc.grains.materialNames());
     auto writeSnapshot = [&](double t, std::int64_t step) {
-        series.write(solver.particles(), t, step, solver.particleVolumes());
-        if (grainSeries) grainSeries->write(grains, t, step);
+        series.write(solver.particles(), t, step, solver.particleVolumes(), run->slurryOutflow());
+        if (grainSeries) grainSeries->write(grains, t, step, run->debrisOutflow());
     };
     std::vector<solver::TriangleSurface> walls;
     for (const auto& r : sc.rigids) walls.push_back(r.surface);
@@ -174,6 +174,12 @@ int simulate(const CaseFile& cf, const SimulateOptions& o) {
         rest.emplace(sc.rest);
         flowColumns.push_back("moving_mass_fraction");
     }
+    // The outflow boundary: what has left the model so far (cumulative), per phase.
+    const bool outflow = sc.outflow.active();
+    if (outflow)
+        for (const char* c : {"outflow_slurry_kg", "outflow_slurry_m3", "outflow_particles", "outflow_debris_kg",
+                              "outflow_debris_solid_m3", "outflow_grains"})
+            flowColumns.push_back(c);
     // Energy available to the flow: potential over the case height plus kinetic at the
     // velocity scale (which covers the initial speeds). Walls do no net work, so more
     // than twice that is an instability, not physics.
@@ -204,12 +210,19 @@ int simulate(const CaseFile& cf, const SimulateOptions& o) {
         for (const Vec3& v : solver.particles().v) fastest = std::max(fastest, v.squaredNorm());
         fastest = std::sqrt(fastest);
         const std::vector<double> volume = solver.particleVolumes();
-        if (flow) row.extras = flow->sample(solver.particles(), volume, grains, fastest);
+        const solver::OutflowTally &outSlurry = run->slurryOutflow(), &outDebris = run->debrisOutflow();
+        if (flow)
+            row.extras = flow->sample(solver.particles(), volume, grains, grains.size() + std::size_t(outDebris.count),
+                                      fastest);
         if (rest) {
             const double moving = rest->movingFraction(solver.particles(), grains);
             row.extras.push_back(moving);
             atRest = rest->update(s.time, moving);
         }
+        if (outflow)
+            for (double x : {outSlurry.mass, outSlurry.volume, double(outSlurry.count), outDebris.mass, outDebris.volume,
+                             double(outDebris.count)})
+                row.extras.push_back(x);
         if (hazard) hazard->sample(solver.particles(), volume);
         if (fastest > maxSpeed) maxSpeed = fastest, maxSpeedAt = s.time;
         if (!machWarned && maxSpeed > 0.1 * c0Min) {
@@ -287,15 +300,22 @@ int simulate(const CaseFile& cf, const SimulateOptions& o) {
         outputs.advance(0.0);
         checkpoints.advance(0.0);
     }
-    double grainMass = 0.0;
+    // Released: what is in the run plus what has left it (a resumed run's arrays hold only the former).
+    double grainMass = run->debrisOutflow().mass;
     for (double m : grains.m) grainMass += m;
-    const double mass0 = totalMass(solver.particles());
+    const double mass0 = totalMass(solver.particles()) + run->slurryOutflow().mass;
     energyBound = 2.0 * (mass0 + grainMass) * (sc.config.gravity.norm() * sc.fallHeight + 0.5 * sc.velocityScale * sc.velocityScale);
     spdlog::info("simulate: {} particles ({}D, L0 = {:.4g} m, h = {:.4g} m), {} materials (c0 = {:.4g} m/s for velocity "
                  "scale {:.4g} m/s), {} wall parts, {} threads; to t = {} s, snapshots every {} s",
                  solver.particles().size(), sc.config.dim, sc.config.particle_spacing, solver.kernel().h(),
                  sc.materials.size(), sc.materials[0].c0, sc.velocityScale, parts, omp_get_max_threads(), sc.endTime,
                  sc.outputInterval);
+
+    if (outflow)
+        spdlog::info("simulate: outflow boundary: particles and grains leave the run when {} (so far: {} particles, {} "
+                     "grains)",
+                     fmt::join(outflowRuleText(sc.outflow), " or "), run->slurryOutflow().count,
+                     run->debrisOutflow().count);
 
     // 3. The run.
     const StopSignals signals;
@@ -360,6 +380,9 @@ int simulate(const CaseFile& cf, const SimulateOptions& o) {
     progress.finish(solver.time(), solver.stepCount());
 
     const double massEnd = totalMass(solver.particles());
+    const solver::OutflowTally &outSlurry = run->slurryOutflow(), &outDebris = run->debrisOutflow();
+    double grainMassEnd = 0.0;
+    for (double m : grains.m) grainMassEnd += m;
     nlohmann::json summary = {
         {"case", {{"file", cf.file().string()}, {"name", cf.string("case.name")}}},
         {"particles", solver.particles().size()},
@@ -381,9 +404,19 @@ int simulate(const CaseFile& cf, const SimulateOptions& o) {
         {"particle_steps_per_second", progress.stepsPerSecond(solver.stepCount()) * double(solver.particles().size())},
         {"pair_interactions_last_step", solver.lastPairCount()},
         {"mass_kg", massEnd},
-        {"mass_change_relative", mass0 > 0 ? (massEnd - mass0) / mass0 : 0.0},
+        // In the run plus what left it, against what was released (0 to rounding).
+        {"mass_change_relative", mass0 > 0 ? (massEnd + outSlurry.mass - mass0) / mass0 : 0.0},
         {"parts", solver.partNames()},
         {"dem_grains", grains.size()},
+        {"outflow",
+         {{"rule", !outflow ? std::string("none")
+                            : fmt::format("removed when {}", fmt::join(outflowRuleText(sc.outflow), " or "))},
+          {"slurry", {{"released_kg", mass0}, {"in_model_kg", massEnd}, {"outflow_kg", outSlurry.mass},
+                      {"outflow_m3", outSlurry.volume}, {"outflow_particles", outSlurry.count},
+                      {"particles_in_model", solver.particles().size()}}},
+          {"debris", {{"released_kg", grainMass}, {"in_model_kg", grainMassEnd}, {"outflow_kg", outDebris.mass},
+                      {"outflow_solid_m3", outDebris.volume}, {"outflow_grains", outDebris.count},
+                      {"grains_in_model", grains.size()}}}}},
         {"dem_substeps", run->dem().substepCount()},
         {"phase_seconds", {{"sph", run->phaseTimes().sph}, {"dem", run->phaseTimes().dem},
                            {"coupling", run->phaseTimes().coupling}}},

@@ -53,6 +53,20 @@ std::vector<ParamSpec> simulateParameters() {
          .doc = "Fraction of the mass allowed to move faster than rest_speed when the flow counts as at rest (stop_at_rest)."},
         {.key = "simulate.rest_duration", .type = T::Number, .unit = "s", .defaultValue = 10.0, .min = 0, .max = inf,
          .doc = "Simulated time the flow must stay at rest before the run ends (stop_at_rest; checked at every probe row)."},
+        {.key = "simulate.outflow_part", .type = T::String,
+         .defaultText = "terrain cases: \"terrain\"; otherwise none",
+         .doc = "Outflow boundary: a wall part (a name as in probes.csv: a mesh part such as terrain, a box, an open "
+                "tank's NAME.floor) whose plan footprint, the union of its triangles seen from above, is the model's "
+                "extent. SPH particles and grains whose plan position (x, y) leaves it are removed from the run and "
+                "counted as outflow (probes.csv outflow_* columns, summary.json outflow); a terrain mesh covers the "
+                "DEM's valid area, so on a terrain this is material that left the mapped area. \"\" = none."},
+        {.key = "simulate.outflow_box", .type = T::NumberList, .unit = "m", .defaultText = "none", .listSize = 6,
+         .doc = "Outflow boundary: [xmin, ymin, zmin, xmax, ymax, zmax]; material outside this box is removed as "
+                "outflow (2D: y not tested). Combines with outflow_part and outflow_depth (any of them removes)."},
+        {.key = "simulate.outflow_depth", .type = T::Number, .unit = "m", .defaultText = "terrain cases: 10; otherwise none",
+         .min = 0, .max = inf, .minExclusive = true,
+         .doc = "Outflow safety net: material lower (z) than the lowest wall node minus this is removed as outflow "
+                "(it has left the model downwards, e.g. through the bed); inf = none."},
         {.key = "simulate.threads", .type = T::Integer, .defaultValue = 0LL, .min = 0, .max = 1024,
          .doc = "OpenMP threads, 0 = all cores; `--threads` overrides it."},
         {.key = "simulate.velocity_scale", .type = T::Number, .unit = "m/s",

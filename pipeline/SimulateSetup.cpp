@@ -231,7 +231,69 @@ std::vector<RigidPart> readRigids(const CaseFile& cf, const solver::SolverConfig
     return out;
 }
 
+// simulate.outflow_*: terrain cases default to the terrain's footprint and a 10 m net below
+// its lowest point (their flow runs off the mapped area); generic cases have none unless set.
+SimulationCase::OutflowRule readOutflow(const CaseFile& cf, const SimulationCase& sc, bool terrain) {
+    SimulationCase::OutflowRule r;
+    r.part = cf.has("simulate.outflow_part") ? cf.string("simulate.outflow_part") : terrain ? "terrain" : "";
+    if (!r.part.empty()) {
+        std::vector<std::string> names;
+        bool found = false;
+        for (const auto& rigid : sc.rigids)
+            for (std::size_t p = 0; p < rigid.surface.partNames.size(); ++p) {
+                names.push_back(rigid.surface.partNames[p]);
+                if (names.back() != r.part) continue;
+                found = true;
+                if (solver::PlanFootprint(rigid.surface, int(p)).empty())
+                    bad(cf, "simulate.outflow_part", fmt::format("\"{}\"", r.part),
+                        "this part covers no area seen from above (a vertical wall): name a floor or terrain");
+            }
+        if (!found)
+            bad(cf, "simulate.outflow_part", fmt::format("\"{}\"", r.part),
+                fmt::format("no wall part of that name (parts: {}); \"\" for none",
+                            names.empty() ? "none" : fmt::format("{}", fmt::join(names, ", "))));
+    }
+    if (cf.has("simulate.outflow_box")) {
+        const auto v = cf.numbers("simulate.outflow_box");
+        for (int k = 0; k < 3; ++k)
+            if (!(v[k] < v[k + 3]) && !(k == 1 && sc.config.dim == 2))
+                bad(cf, "simulate.outflow_box", fmt::format("[{}]", fmt::join(v, ", ")),
+                    "expected [xmin, ymin, zmin, xmax, ymax, zmax] with each min < its max");
+        r.box = std::array<double, 6>{v[0], v[1], v[2], v[3], v[4], v[5]};
+    }
+    if (cf.has("simulate.outflow_depth")) r.depth = cf.number("simulate.outflow_depth");
+    else if (terrain) r.depth = 10.0;
+    if (std::isfinite(r.depth) && sc.rigids.empty())
+        bad(cf, "simulate.outflow_depth", fmt::format("{}", r.depth), "measured from the lowest wall node: the case has no walls");
+    return r;
+}
+
 }  // namespace
+
+std::vector<std::string> outflowRuleText(const SimulationCase::OutflowRule& r) {
+    std::vector<std::string> out;
+    if (!r.part.empty()) out.push_back(fmt::format("the plan position (x, y) leaves the footprint of wall part '{}'", r.part));
+    if (r.box)
+        out.push_back(fmt::format("the position leaves the box [{}]", fmt::join(*r.box, ", ")));
+    if (std::isfinite(r.depth)) out.push_back(fmt::format("z falls {} m below the lowest wall node", r.depth));
+    return out;
+}
+
+std::shared_ptr<const solver::OutflowBoundary> outflowBoundary(const SimulationCase& sc) {
+    const auto& r = sc.outflow;
+    if (!r.active()) return nullptr;
+    auto b = std::make_shared<solver::OutflowBoundary>();
+    double low = std::numeric_limits<double>::infinity();
+    for (const auto& rigid : sc.rigids) {
+        for (const Vec3& x : rigid.surface.nodes) low = std::min(low, x.z());
+        for (std::size_t p = 0; p < rigid.surface.partNames.size(); ++p)
+            if (rigid.surface.partNames[p] == r.part) b->footprint.emplace(rigid.surface, int(p));
+    }
+    if (r.box) b->box = solver::OutflowBoundary::Box{{(*r.box)[0], (*r.box)[1], (*r.box)[2]},
+                                                     {(*r.box)[3], (*r.box)[4], (*r.box)[5]}, sc.config.dim == 3};
+    if (std::isfinite(r.depth)) b->floorZ = low - r.depth;
+    return b;
+}
 
 SimulationCase readSimulationCase(const CaseFile& cf, const SimulationInputs& in) {
     cf.requireTable("simulate", "`pipeline simulate` needs [simulate] with particle_spacing and end_time");
@@ -263,6 +325,7 @@ SimulationCase readSimulationCase(const CaseFile& cf, const SimulationInputs& in
     sc.threads = static_cast<int>(cf.integer("simulate.threads"));
     sc.rest = {cf.boolean("simulate.stop_at_rest"), cf.number("simulate.rest_speed"),
                cf.number("simulate.rest_mass_fraction"), cf.number("simulate.rest_duration")};
+    sc.outflow = readOutflow(cf, sc, terrain);
 
     // Velocity scale: free fall from the highest fluid point to the lowest point of the
     // case, plus the initial kinetic energy, heights measured against gravity.
@@ -330,6 +393,9 @@ std::string SimulationCase::fingerprint() const {
                                 c.contact.penalty_alpha, c.contact.sofscl, c.contact.friction, c.contact.damping_ratio);
     if (c.contact.no_slip) f += " no_slip";
     if (!c.density_floor) f += " no_density_floor";
+    if (outflow.active())
+        f += fmt::format(" outflow={}:{}:{:.17g}", outflow.part,
+                         outflow.box ? fmt::format("{:.17g}", fmt::join(*outflow.box, ",")) : "", outflow.depth);
     for (const auto& m : materials)
         f += fmt::format(" material={}:{}:{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},"
                          "{:.17g},{:.17g}",
@@ -479,7 +545,24 @@ std::unique_ptr<solver::CoupledSolver> buildCoupledSolver(const SimulationCase& 
                 }
         }
     }
-    return std::make_unique<solver::CoupledSolver>(buildSolver(sc, fillParticles), std::move(stepper), gc.coupling);
+    auto run = std::make_unique<solver::CoupledSolver>(buildSolver(sc, fillParticles), std::move(stepper), gc.coupling);
+    if (const auto outflow = outflowBoundary(sc)) {
+        run->setOutflow(outflow);
+        // Nothing may start outside (it would be outflow at once): checked before any output.
+        auto check = [&](const std::vector<Vec3>& x, const char* what) {
+            for (const Vec3& p : x)
+                if (outflow->outside(p))
+                    throw InputError(fmt::format("{}: a {} at {} starts outside the outflow boundary (simulate.outflow_part "
+                                                 "\"{}\", outflow_box, outflow_depth): it would leave the run at once; "
+                                                 "move it inside the model or widen the boundary",
+                                                 sc.file, what, text(p), sc.outflow.part));
+        };
+        if (fillParticles) {
+            check(run->sph().particles().x, "fluid particle");
+            check(run->dem().grains().x, "grain");
+        }
+    }
+    return run;
 }
 
 }  // namespace sabo

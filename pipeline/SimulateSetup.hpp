@@ -5,8 +5,10 @@
 // walls do not overlap). Errors are sabo::InputError naming the file, the key and the
 // value, e.g. "case.toml: material[0].c0 = 5: below 10 x velocity scale ...".
 #include <array>
+#include <cmath>
 #include <filesystem>
 #include <functional>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <string>
@@ -92,6 +94,13 @@ struct SimulationCase {
         bool enabled = false;
         double speed = 0.1, massFraction = 0.01, duration = 10;  // m/s, -, s
     } rest;
+    // The outflow boundary (simulate.outflow_*; solver/boundary/Outflow.hpp).
+    struct OutflowRule {
+        std::string part;                        // wall part whose plan footprint bounds the model; "" none
+        std::optional<std::array<double, 6>> box;  // m, [xmin, ymin, zmin, xmax, ymax, zmax]
+        double depth = std::numeric_limits<double>::infinity();  // m below the lowest wall node
+        bool active() const { return !part.empty() || box || std::isfinite(depth); }
+    } outflow;
     double velocityScale = 0, fallHeight = 0;  // m/s, m
     int threads = 0;
     // Physics parameters as text: a checkpoint of a different case must not be resumed.
@@ -101,6 +110,11 @@ struct SimulationCase {
 // Reads and checks everything that needs no particles (a terrain case also loads
 // build-terrain's outputs from inputs.buildDir and seeds its zones).
 SimulationCase readSimulationCase(const CaseFile& cf, const SimulationInputs& inputs = {});
+
+// The outflow rule in words, one entry per test (summary.json, the log).
+std::vector<std::string> outflowRuleText(const SimulationCase::OutflowRule& r);
+// The case's outflow boundary for the solvers; null when the case has none.
+std::shared_ptr<const solver::OutflowBoundary> outflowBoundary(const SimulationCase& sc);
 
 // A solver with the case's walls; with fillParticles also the fluid blocks, after which
 // the fluid-wall overlap is checked (throws InputError naming both blocks).

@@ -49,26 +49,40 @@ void checkSetup(const Solver& sph, const dem::DemStepper& dem) {
 }
 }  // namespace
 
-void CoupledSolver::prepare() {
+void CoupledSolver::setOutflow(std::shared_ptr<const OutflowBoundary> b) {
+    outflow_ = b;
+    sph_.setOutflow(std::move(b));
+}
+
+void CoupledSolver::prepare(const dem::DemState* resumeFrom) {
     checkSetup(sph_, dem_);
-    const double rMax = dem_.grains().maxRadius();
+    dem_.initialize();
+    if (resumeFrom) dem_.resume(*resumeFrom);
+    const double rMax = dem_.radiusScale();
     const double hc = params_.smoothing_length > 0.0 ? params_.smoothing_length
                       : rMax > 0.0                   ? 1.5 * 2.0 * rMax
                                                      : sph_.kernel().h();
     kernel_ = std::make_unique<Kernel>(sph_.config().kernel, sph_.config().dim, hc);
     noParts_.assign(sph_.partNames().size(), Vec3::Zero());
     ready_ = true;
-    dem_.initialize();
 }
 
 void CoupledSolver::initialize() {
-    prepare();
+    if (outflow_)
+        for (std::size_t k = 0; k < dem_.grains().size(); ++k)
+            if (outflow_->outside(dem_.grains().x[k]))
+                throw InputError(fmt::format("grain {} at ({}, {}, {}) m starts outside the outflow boundary (it would "
+                                             "leave the run at once): move the grains inside the model",
+                                             dem_.grains().id[k], dem_.grains().x[k].x(), dem_.grains().x[k].y(),
+                                             dem_.grains().x[k].z()));
+    prepare(nullptr);
     sph_.initialize();  // runs couple(0): the coupling forces at t = 0
 }
 
 void CoupledSolver::resume(const SolverState& sphState, const dem::DemState& demState, double stepCap) {
-    prepare();
-    if (dem_.grains().size() > 0) dem_.resume(demState);
+    // A run whose grains have all left still carries their outflow and clock.
+    const bool grains = dem_.grains().size() > 0 || demState.outflow.count > 0;
+    prepare(grains ? &demState : nullptr);
     stepCap_ = stepCap;
     sph_.setStepCap(stepCap_);
     sph_.resume(sphState);
@@ -84,10 +98,17 @@ StepInfo CoupledSolver::step() {
 
 void CoupledSolver::couple(double dt) {
     dem::Grains& G = dem_.grains();
-    if (G.size() == 0) return;
+    if (G.size() == 0 && dem_.outflow().count == 0) return;  // a run without grains
     const double t0 = omp_get_wtime();
     if (dt > 0.0) dem_.advance(dt);  // under last step's fExt
+    if (outflow_) dem_.removeOutside(*outflow_);
     const double t1 = omp_get_wtime();
+    times_.dem += t1 - t0;
+    if (G.size() == 0) {  // all have left: nothing to couple, no drag limit
+        stepCap_ = std::numeric_limits<double>::infinity();
+        sph_.setStepCap(stepCap_);
+        return;
+    }
     Particles& P = sph_.particles();
     grainGrid_.build(G.x, kernel_->support());
     pairs_.build(P.x, sph_.cellGrid(), G.x, *kernel_, true);
@@ -100,7 +121,6 @@ void CoupledSolver::couple(double dt) {
         coupling::addReactionToFluid(P, pairs_, grainGrid_, sampled_, force_, reactionSum_, P.a, &sph_.pairDensities());
     stepCap_ = dragRelaxationCap();
     sph_.setStepCap(stepCap_);
-    times_.dem += t1 - t0;
     times_.coupling += omp_get_wtime() - t1;
 }
 

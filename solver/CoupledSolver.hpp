@@ -72,6 +72,13 @@ public:
     const std::vector<Vec3>& slurryPartForces() const { return sph_.partForces(); }
     const std::vector<Vec3>& debrisPartForces() const;
 
+    // The outflow boundary of both phases (Outflow.hpp): the fluid's particles leave after
+    // the drift (Solver::setOutflow), the grains after their advance, before the coupling
+    // pairs are found. Set before initialize() / resume(); a grain starting outside throws.
+    void setOutflow(std::shared_ptr<const OutflowBoundary> b);
+    const OutflowTally& slurryOutflow() const { return sph_.outflow(); }
+    const OutflowTally& debrisOutflow() const { return dem_.outflow(); }
+
     // Initializes both solvers and evaluates the coupling forces at t = 0.
     void initialize();
     // Continues from a checkpoint: fluid particles, grains and their states restored
@@ -88,13 +95,16 @@ public:
     const PhaseTimes& phaseTimes() const { return times_; }
 
 private:
-    void prepare();  // coupling kernel, checks, DemStepper::initialize
+    // Checks, DemStepper::initialize (and resume from `resumeFrom`), then the coupling kernel:
+    // its default h_c reads the grains' radius scale, which outlives grains that leave.
+    void prepare(const dem::DemState* resumeFrom);
     void couple(double dt);  // the hook: advance the grains, sample, forces, reaction
     double dragRelaxationCap() const;
 
     Solver sph_;
     dem::DemStepper dem_;
     CouplingParams params_;
+    std::shared_ptr<const OutflowBoundary> outflow_;
     std::unique_ptr<Kernel> kernel_;
     CellGrid grainGrid_;
     coupling::KernelPairs pairs_;       // grain-fluid pairs of this step: sampling and reaction

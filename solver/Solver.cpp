@@ -84,24 +84,15 @@ void Solver::prepare(bool resuming) {
         if (config_.dim == 2 && (particles_.x[i].y() != 0.0 || particles_.v[i].y() != 0.0))
             throw InputError(fmt::format("particle {}: a 2D run needs y = 0 and v_y = 0", i));
     }
-    pOverRho2_.resize(n);
     pCutOfMaterial_.clear();
     for (const auto& m : materials_) pCutOfMaterial_.push_back(m.p_cut);
     rhoFloorOfMaterial_.clear();
     for (const auto& m : materials_) rhoFloorOfMaterial_.push_back(config_.density_floor ? density_floor::of(m) : 0.0);
-    rhoPair_.resize(n);
-    for (std::size_t i = 0; i < n; ++i) rhoPair_[i] = pairDensity(i);
-    soundSpeed_.resize(n);
-    sOverRho2_.resize(n);
-    pairCount_.resize(n);
-    wallHitCount_.resize(n);
-    wallHits_.resize(n * maxWallHits);
-    wallForce_.resize(n * maxWallHits);
     anySpin_ = false;
     for (const auto& w : walls_) anySpin_ = anySpin_ || w.mesh().spinning();
-    if (anySpin_) wallVelocity_.assign(n * maxWallHits, Vec3::Zero());
-    imageCount_.resize(n);
-    imageMask_.resize(n * maxImages);
+    sizeScratch(n);
+    for (std::size_t i = 0; i < n; ++i) rhoPair_[i] = pairDensity(i);
+    if (anySpin_) std::fill(wallVelocity_.begin(), wallVelocity_.end(), Vec3::Zero());
     wallCandidates_.resize(walls_.size(), CandidateLists(wallCandidateStride));
     wallCacheAt_.clear();  // made afresh at the first findWallHits
     state_.partForces.resize(partNames_.size(), Vec3::Zero());
@@ -120,10 +111,32 @@ void Solver::prepare(bool resuming) {
     ready_ = true;
 }
 
+void Solver::sizeScratch(std::size_t n) {
+    pOverRho2_.resize(n);
+    rhoPair_.resize(n);
+    soundSpeed_.resize(n);
+    sOverRho2_.resize(n);
+    pairCount_.resize(n);
+    wallHitCount_.resize(n);
+    wallHits_.resize(n * maxWallHits);
+    wallForce_.resize(n * maxWallHits);
+    if (anySpin_) wallVelocity_.resize(n * maxWallHits, Vec3::Zero());
+    imageCount_.resize(n);
+    imageMask_.resize(n * maxImages);
+}
+
 void Solver::initialize() {
     prepare(false);
     state_ = SolverState{};
     state_.partForces.assign(partNames_.size(), Vec3::Zero());
+    state_.contactStep = dtContact_;
+    if (outflow_)
+        for (std::size_t i = 0; i < particles_.size(); ++i)
+            if (outflow_->outside(particles_.x[i]))
+                throw InputError(fmt::format("particle {} at ({}, {}, {}) m starts outside the outflow boundary (it "
+                                             "would leave the run at once): move the fluid inside the model",
+                                             particles_.id[i], particles_.x[i].x(), particles_.x[i].y(),
+                                             particles_.x[i].z()));
     updateNeighbours();
     findWallHits();
     updateKinematics(0.0);
@@ -137,6 +150,8 @@ void Solver::resume(const SolverState& state) {
     prepare(true);
     state_ = state;
     state_.partForces.resize(partNames_.size(), Vec3::Zero());
+    if (state_.contactStep > 0.0) dtContact_ = state_.contactStep;  // the lightest particle may have left
+    else state_.contactStep = dtContact_;
     updatePressure();  // p is restored already; this refills the sound speeds the step limit reads
 }
 
@@ -147,6 +162,7 @@ StepInfo Solver::step() {
     kick(0.5 * dt);
     drift(dt);
     ++state_.step;
+    removeOutflow();
     updateNeighbours();
     findWallHits();
     updateKinematics(dt);
@@ -164,8 +180,9 @@ StepInfo Solver::step() {
         for (std::size_t c = 0; c < criterionCount_.size(); ++c)
             if (criterionCount_[c] > 0)
                 shares += fmt::format(" {} {:.0f}%", toString(StepCriterion(c)), 100.0 * criterionCount_[c] / logInterval);
-        spdlog::info("solver: step {} t = {:.4f} s dt = {:.3e} s (limited by {}; last {} steps:{}), {} pairs",
-                     state_.step, state_.time, dt, toString(limit.criterion), logInterval, shares, lastPairs_);
+        spdlog::info("solver: step {} t = {:.4f} s dt = {:.3e} s (limited by {}; last {} steps:{}), {} pairs{}",
+                     state_.step, state_.time, dt, toString(limit.criterion), logInterval, shares, lastPairs_,
+                     state_.outflow.count ? fmt::format(", {} particles out so far", state_.outflow.count) : "");
         criterionCount_.fill(0);
     }
     return {state_.step, state_.time, dt, limit.criterion};
@@ -215,7 +232,7 @@ void Solver::updateNeighbours() {
     grid_.build(particles_.x, cell);
     if (state_.step % config_.reorder_interval == 0) {  // keep neighbours close in memory
         particles_.permute(grid_.order());
-        permuteWallCandidates(grid_.order());
+        permuteWallCandidates(grid_.order(), grid_.order().size());
         grid_.build(particles_.x, cell);
     }
     buildNeighbourLists();
@@ -252,14 +269,40 @@ void Solver::buildNeighbourLists() {
     }
 }
 
-// The candidate lists follow their particles through a reorder (making them afresh would
-// be correct too, only slower).
-void Solver::permuteWallCandidates(const std::vector<std::uint32_t>& order) {
-    if (wallCacheAt_.size() != order.size()) return;
+// The candidate lists follow their particles through a reorder or a removal (making them
+// afresh would be correct too, only slower).
+void Solver::permuteWallCandidates(const std::vector<std::uint32_t>& order, std::size_t before) {
+    if (wallCacheAt_.size() != before) return;
     wallCacheScratch_.resize(order.size());
     for (std::size_t k = 0; k < order.size(); ++k) wallCacheScratch_[k] = wallCacheAt_[order[k]];
     wallCacheAt_.swap(wallCacheScratch_);
     for (CandidateLists& c : wallCandidates_) c.permute(order);
+}
+
+// The test reads each position alone (any thread count), the tally and the selection run
+// in index order: removals and sums are the same in a resumed run. Allocation-free once
+// the scratch has grown; the arrays are only touched when something left.
+void Solver::removeOutflow() {
+    if (!outflow_) return;
+    Particles& P = particles_;
+    const std::size_t n = P.size();
+    outside_.resize(n);
+    std::int64_t leaving = 0;
+    const auto count = static_cast<std::int64_t>(n);
+#pragma omp parallel for schedule(static) reduction(+ : leaving) if (count >= parallelMinParticles)
+    for (std::int64_t i = 0; i < count; ++i) {
+        outside_[i] = outflow_->outside(P.x[i]) ? 1 : 0;
+        leaving += outside_[i];
+    }
+    if (leaving == 0) return;
+    keep_.clear();
+    for (std::size_t i = 0; i < n; ++i) {
+        if (outside_[i]) state_.outflow.add(P.m[i], P.m[i] / materials_[P.material[i]].rho0);
+        else keep_.push_back(std::uint32_t(i));
+    }
+    P.permute(keep_);
+    permuteWallCandidates(keep_, n);
+    sizeScratch(keep_.size());
 }
 
 void Solver::findWallHits() {

@@ -14,9 +14,11 @@
 #include <cstdint>
 #include <functional>
 #include <limits>
+#include <memory>
 #include <string>
 #include <vector>
 
+#include "solver/boundary/Outflow.hpp"
 #include "solver/core/Kernel.hpp"
 #include "solver/core/Material.hpp"
 #include "solver/core/Particles.hpp"
@@ -44,6 +46,10 @@ struct SolverState {
     std::int64_t step = 0;
     Vec3 wallImpulse = Vec3::Zero();  // N s, accumulated impulse of walls on particles
     std::vector<Vec3> partForces;     // N, last evaluation
+    OutflowTally outflow;             // the particles removed at the outflow boundary
+    // s, the wall contact's step limit, fixed at initialize() (it reads the lightest
+    // particle, which may leave through the outflow; a resume keeps the run's own). 0: unknown.
+    double contactStep = 0.0;
 };
 
 class Solver {
@@ -78,6 +84,12 @@ public:
 
     StepInfo step();
 
+    // Outflow boundary (Outflow.hpp): particles outside it after a step's drift are removed
+    // (the arrays compacted, ids kept) and added to outflow(). Set before initialize() /
+    // resume(); initialize() throws InputError if a particle starts outside. Null: none.
+    void setOutflow(std::shared_ptr<const OutflowBoundary> b) { outflow_ = std::move(b); }
+    const OutflowTally& outflow() const { return state_.outflow; }
+
     // Forces from outside the SPH (the grains of a coupled run, CoupledSolver.hpp):
     // f(dt) runs inside step() after the wall contact -- particles at the new positions,
     // accelerations complete -- and may add to particles().a before the closing half kick;
@@ -101,6 +113,10 @@ public:
 
 private:
     void prepare(bool resuming);  // shared by initialize() and resume()
+    void sizeScratch(std::size_t n);  // the per-particle arrays recomputed every step
+    // After the drift: removes the particles outside outflow_ (a selection of the arrays and
+    // of the wall candidate lists, in index order), before the neighbour search.
+    void removeOutflow();
 
     // Sub-steps of step(), in order.
     StepLimit chooseTimeStep() const;
@@ -162,6 +178,9 @@ private:
     double dtContact_ = 0.0;
     bool ready_ = false;
     std::function<void(double)> externalForces_;
+    std::shared_ptr<const OutflowBoundary> outflow_;
+    std::vector<std::uint8_t> outside_;    // per particle, removeOutflow's test
+    std::vector<std::uint32_t> keep_;      // removeOutflow's selection
     double stepCap_ = std::numeric_limits<double>::infinity();
     std::int64_t lastPairs_ = 0;
     static constexpr std::int64_t logInterval = 5000;  // steps between info lines
@@ -201,7 +220,8 @@ private:
     static constexpr std::uint32_t wallCandidateStride = 32;  // first length; doubled when short
     std::vector<CandidateLists> wallCandidates_;  // per wall
     std::vector<Vec3> wallCacheAt_, wallCacheScratch_;  // where the lists were made (NaN: none)
-    void permuteWallCandidates(const std::vector<std::uint32_t>& order);
+    // New particle k is old order[k] of `before` (order may be a selection: the outflow).
+    void permuteWallCandidates(const std::vector<std::uint32_t>& order, std::size_t before);
     std::vector<WallHit> wallHits_;        // maxWallHits slots per particle
     std::vector<std::uint8_t> wallHitCount_;
     bool anySpin_ = false;          // a wall spins: wallVelocity_ is filled

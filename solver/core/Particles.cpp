@@ -5,7 +5,7 @@ namespace sabo::solver {
 namespace {
 template <class T>
 void permuteField(std::vector<T>& field, const std::vector<std::uint32_t>& order, std::vector<T>& scratch) {
-    scratch.resize(field.size());
+    scratch.resize(order.size());
     const auto n = static_cast<std::int64_t>(order.size());
 #pragma omp parallel for schedule(static) if (n >= 4096)  // as forEachParticle
     for (std::int64_t k = 0; k < n; ++k) scratch[k] = field[order[k]];
@@ -43,8 +43,9 @@ void Particles::permute(const std::vector<std::uint32_t>& order) {
     permuteField(s, order, scratchSym_);
     permuteField(id, order, scratchInt_);
     // material is int32: route through the int64 scratch to avoid a fifth buffer type.
-    scratchInt_.resize(material.size());
+    scratchInt_.resize(order.size());
     for (std::size_t k = 0; k < order.size(); ++k) scratchInt_[k] = material[order[k]];
+    material.resize(order.size());
     for (std::size_t k = 0; k < order.size(); ++k) material[k] = static_cast<std::int32_t>(scratchInt_[k]);
 }
 

@@ -26,7 +26,8 @@ struct Particles {
     void reserve(std::size_t n);
     // Appends a particle at rest-state rates; id defaults to the running index.
     void add(const Vec3& pos, const Vec3& vel, double mass, double density, int materialIndex);
-    // Reorders every field so that new index k holds old particle order[k].
+    // Reorders every field so that new index k holds old particle order[k]. order may also
+    // be a selection (fewer indices: the others are dropped, e.g. the outflow, Solver.cpp).
     // Uses the internal scratch buffers: no allocation once they have grown.
     void permute(const std::vector<std::uint32_t>& order);
 

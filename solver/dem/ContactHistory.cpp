@@ -18,12 +18,40 @@ void ContactHistory::addRows(std::size_t n) {
     }
 }
 
+ContactHistory::Rows ContactHistory::committed() const {
+    Rows r{capacity_, count_[prev_], key_[prev_], spring_[prev_]};
+    const std::size_t cap = std::size_t(capacity_);
+    for (std::size_t i = 0; i < r.count.size(); ++i)
+        for (std::size_t s = std::size_t(r.count[i]); s < cap; ++s) {
+            r.key[i * cap + s] = 0;
+            r.spring[i * cap + s] = ContactSprings{};
+        }
+    return r;
+}
+
 void ContactHistory::restore(const Rows& rows) {
     capacity_ = rows.capacity;
     reset(rows.count.size());
     count_[prev_] = rows.count;
     key_[prev_] = rows.key;
     spring_[prev_] = rows.spring;
+}
+
+void ContactHistory::select(const std::vector<std::uint32_t>& keep) {
+    const std::size_t n = keep.size(), cap = std::size_t(capacity_);
+    for (std::size_t k = 0; k < n; ++k) {  // keep[k] >= k: in place
+        const std::size_t from = keep[k];
+        count_[prev_][k] = count_[prev_][from];
+        for (int s = 0; s < count_[prev_][k]; ++s) {
+            key_[prev_][k * cap + s] = key_[prev_][from * cap + s];
+            spring_[prev_][k * cap + s] = spring_[prev_][from * cap + s];
+        }
+    }
+    for (int b = 0; b < 2; ++b) {
+        key_[b].resize(n * cap);
+        spring_[b].resize(n * cap);
+        count_[b].resize(n);
+    }
 }
 
 void ContactHistory::grow() {

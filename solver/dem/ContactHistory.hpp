@@ -48,19 +48,25 @@ public:
     void commit() { prev_ = 1 - prev_; }
     // Doubles the row capacity, keeping the previous pass.
     void grow();
+    // Keeps rows keep[0] < keep[1] < ... of the previous pass as rows 0, 1, ... (grains that
+    // left the run, DemStepper::removeOutside). Springs keyed by a removed partner stay until
+    // the next pass drops them (that contact is not found again). No allocation.
+    void select(const std::vector<std::uint32_t>& keep);
 
     // Number of stored springs of row i from the last committed pass.
     int count(std::size_t i) const { return count_[prev_][i]; }
 
     // The committed pass, for checkpoints: row i holds count[i] (key, spring) pairs at
-    // slots i * capacity ...
+    // slots i * capacity ..., the unused slots zero (the arrays keep what earlier passes
+    // left there, which a resumed run does not have: zeroed, the checkpoints of a resumed
+    // and an uninterrupted run are the same bytes).
     struct Rows {
         int capacity = 16;
         std::vector<int> count;
         std::vector<std::int64_t> key;
         std::vector<ContactSprings> spring;
     };
-    Rows committed() const { return {capacity_, count_[prev_], key_[prev_], spring_[prev_]}; }
+    Rows committed() const;
     // Replaces the history by `rows` as the previous pass (the current one is scratch).
     void restore(const Rows& rows);
 

@@ -53,11 +53,7 @@ void DemStepper::initialize() {
     Grains& G = grains_;
     const std::size_t n = G.size();
     checkGrains(0);
-    rMax_ = G.maxRadius();
-    skin_ = params_.skin * rMax_;
-    wallQuery_ = rMax_ > 0.0 ? rMax_ + 0.5 * skin_ : 1.0;  // wall candidates: R + skin/2
-    walls_.clear();
-    for (std::size_t w = 0; w < pendingWalls_.size(); ++w) walls_.emplace_back(pendingWalls_[w], wallQuery_, pendingWhere_[w]);
+    setScales(G.maxRadius());
     partForce_.assign(partNames_.size(), Vec3::Zero());
     partImpulse_.assign(partNames_.size(), Vec3::Zero());
     history_.reset(n);
@@ -69,6 +65,14 @@ void DemStepper::initialize() {
     ready_ = true;
     forcesValid_ = false;
     rebuildNeighboursIfNeeded(std::numeric_limits<double>::infinity());
+}
+
+void DemStepper::setScales(double rMax) {
+    rMax_ = rMax;
+    skin_ = params_.skin * rMax_;
+    wallQuery_ = rMax_ > 0.0 ? rMax_ + 0.5 * skin_ : 1.0;  // wall candidates: R + skin/2
+    walls_.clear();
+    for (std::size_t w = 0; w < pendingWalls_.size(); ++w) walls_.emplace_back(pendingWalls_[w], wallQuery_, pendingWhere_[w]);
 }
 
 void DemStepper::admitNewGrains() {
@@ -91,8 +95,8 @@ void DemStepper::admitNewGrains() {
 }
 
 DemState DemStepper::state() const {
-    return {time_, substeps_, rebuilds_, forcesValid_, xAtBuild_, neighbourStart_, neighbours_, partForce_,
-            history_.committed(), contactSubstep_};
+    return {time_,       substeps_,           rebuilds_,       forcesValid_, xAtBuild_, neighbourStart_, neighbours_,
+            partForce_,  history_.committed(), contactSubstep_, outflow_,     rMax_,     contactDuration_};
 }
 
 void DemStepper::resume(const DemState& s) {
@@ -109,6 +113,9 @@ void DemStepper::resume(const DemState& s) {
     neighbours_ = s.neighbours;
     partForce_ = s.partForce;
     contactSubstep_ = s.contactSubstep;  // 0 from an older checkpoint: set by the next advance
+    outflow_ = s.outflow;
+    if (s.radiusScale > 0.0 && s.radiusScale != rMax_) setScales(s.radiusScale);  // the largest grain has left
+    if (s.contactDuration > 0.0) contactDuration_ = s.contactDuration;
     history_.restore(s.history);
     buildWallCandidates();  // for the restored xAtBuild_
     // The cell grid is only read when the lists are rebuilt, which rebuilds it first.
@@ -136,10 +143,60 @@ double DemStepper::estimateContactDuration() const {
     return omega2 > 0.0 ? std::numbers::pi / std::sqrt(omega2) : std::numeric_limits<double>::infinity();
 }
 
+std::size_t DemStepper::removeOutside(const OutflowBoundary& boundary) {
+    Grains& G = grains_;
+    const std::size_t n = G.size();
+    keep_.clear();
+    for (std::size_t i = 0; i < n; ++i) {
+        if (boundary.outside(G.x[i])) outflow_.add(G.m[i], sphereVolume(G.radius[i]));
+        else keep_.push_back(std::uint32_t(i));
+    }
+    const std::size_t m = keep_.size();
+    if (m == n) return 0;
+    constexpr std::uint32_t gone = std::numeric_limits<std::uint32_t>::max();
+    newIndex_.assign(n, gone);
+    for (std::size_t k = 0; k < m; ++k) newIndex_[keep_[k]] = std::uint32_t(k);
+    G.select(keep_);
+    history_.select(keep_);
+    if (xAtBuild_.size() == n) {
+        for (std::size_t k = 0; k < m; ++k) xAtBuild_[k] = xAtBuild_[keep_[k]];
+        xAtBuild_.resize(m);
+    }
+    // The Verlet lists, compacted in place (writes never overtake reads): a kept grain keeps
+    // its kept partners in their order, renumbered. Still a superset of its contacts.
+    if (neighbourStart_.size() == n + 1) {
+        std::uint32_t written = 0, begin = neighbourStart_[0];
+        for (std::size_t i = 0; i < n; ++i) {
+            const std::uint32_t end = neighbourStart_[i + 1];
+            if (newIndex_[i] != gone) {
+                for (std::uint32_t q = begin; q < end; ++q)
+                    if (newIndex_[neighbours_[q]] != gone) neighbours_[written++] = newIndex_[neighbours_[q]];
+                neighbourStart_[newIndex_[i] + 1] = written;
+            }
+            begin = end;
+        }
+        neighbourStart_.resize(m + 1);
+        neighbours_.resize(written);
+    }
+    for (CandidateLists& c : wallCandidates_)
+        if (c.size() == n) c.permute(keep_);
+    wallHitPart_.resize(m * maxWallHits);
+    wallHitForce_.resize(m * maxWallHits);
+    vNow_.resize(std::min(vNow_.size(), m));  // predicted afresh before the next contact pass
+    wNow_.resize(std::min(wNow_.size(), m));
+    admitted_ = m;
+    return n - m;
+}
+
 int DemStepper::advance(double dt, int substeps) {
     if (!ready_) throw std::logic_error("DemStepper::advance before initialize()");
     if (grains_.size() != admitted_) throw std::logic_error("DemStepper::advance: call admitNewGrains() after adding grains");
     if (!(dt > 0.0)) throw std::invalid_argument("DemStepper::advance: dt must be > 0");
+    if (grains_.size() == 0) {  // all have left (removeOutside): no forces on the walls
+        time_ += dt;
+        std::fill(partForce_.begin(), partForce_.end(), Vec3::Zero());
+        return 0;
+    }
     int n = substeps;
     if (n <= 0) {
         const double c = criticalStep();

@@ -18,6 +18,7 @@
 #include <string>
 #include <vector>
 
+#include "solver/boundary/Outflow.hpp"
 #include "solver/dem/ContactHistory.hpp"
 #include "solver/dem/DemParams.hpp"
 #include "solver/dem/Grains.hpp"
@@ -40,6 +41,13 @@ struct DemState {
     // s, the wall contact's soft-constraint sub-step dt_c (SoftConstraintStep.hpp); 0
     // before the first advance.
     double contactSubstep = 0.0;
+    // The grains that left through the outflow boundary (removeOutside).
+    OutflowTally outflow;
+    // The run's scales, fixed at initialize() and kept when grains leave (so that a resumed
+    // run, whose initialize() sees only the grains left, continues with the same ones):
+    // the largest radius (skin, wall bins) and the contact duration (sub-step); 0: unknown
+    // (an older checkpoint), the resumed grains' own.
+    double radiusScale = 0.0, contactDuration = 0.0;
 };
 
 class DemStepper {
@@ -81,12 +89,22 @@ public:
     std::int64_t rebuildCount() const { return rebuilds_; }
     const ContactHistory& history() const { return history_; }
 
+    // Removes the grains outside `boundary` (OutflowBoundary::outside of the centre) and adds
+    // them to outflow(); the arrays, contact springs, Verlet and wall-candidate lists are
+    // compacted alike (the other grains' sums keep their order: their motion does not change
+    // by the removal). Call between advances. Returns how many left.
+    std::size_t removeOutside(const OutflowBoundary& boundary);
+    const OutflowTally& outflow() const { return outflow_; }
+    // The largest radius at initialize() (DemState::radiusScale), m.
+    double radiusScale() const { return rMax_; }
+
     DemState state() const;
     // After initialize() on the checkpointed grains: restores lists, springs and counters.
     void resume(const DemState& state);
 
 private:
     void checkGrains(std::size_t from) const;
+    void setScales(double rMax);  // the largest radius: skin, wall bins
     void rebuildNeighboursIfNeeded(double moved2);  // moved2: largest squared displacement since the build
     void computeForces(double h);
     bool contactPass(double h);  // false if a history row overflowed
@@ -129,6 +147,8 @@ private:
     double contactDuration_ = 0.0, time_ = 0.0, contactSubstep_ = 0.0;
     std::int64_t substeps_ = 0, rebuilds_ = 0;
     bool ready_ = false, forcesValid_ = false;
+    OutflowTally outflow_;
+    std::vector<std::uint32_t> keep_, newIndex_;  // removeOutside's scratch
 };
 
 }  // namespace sabo::solver::dem

@@ -29,6 +29,21 @@ void Grains::add(const Vec3& pos, const Vec3& vel, double r, double rho, int mat
     wallContacts.push_back(0);
 }
 
+namespace {
+template <class T>
+void keepOnly(std::vector<T>& field, const std::vector<std::uint32_t>& keep) {
+    for (std::size_t k = 0; k < keep.size(); ++k) field[k] = field[keep[k]];  // keep[k] >= k: in place
+    field.resize(keep.size());
+}
+}  // namespace
+
+void Grains::select(const std::vector<std::uint32_t>& keep) {
+    for (auto* fld : {&x, &v, &w, &f, &torque, &fExt}) keepOnly(*fld, keep);
+    for (auto* fld : {&radius, &m, &inertia}) keepOnly(*fld, keep);
+    for (auto* fld : {&material, &contacts, &wallContacts}) keepOnly(*fld, keep);
+    keepOnly(id, keep);
+}
+
 double Grains::maxRadius() const {
     return radius.empty() ? 0.0 : *std::max_element(radius.begin(), radius.end());
 }

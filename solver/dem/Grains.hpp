@@ -28,6 +28,9 @@ struct Grains {
     // Appends a solid sphere of radius r and density rho at rest; id = running index.
     void add(const Vec3& pos, const Vec3& vel, double r, double rho, int materialIndex);
     double maxRadius() const;
+    // Keeps grains keep[0] < keep[1] < ... (ascending old indices, now 0, 1, ...), drops the
+    // rest (the outflow, DemStepper::removeOutside). In place, no allocation.
+    void select(const std::vector<std::uint32_t>& keep);
 };
 
 }  // namespace sabo::solver::dem

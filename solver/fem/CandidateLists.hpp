@@ -42,11 +42,12 @@ public:
         s.forEachPartHitAmong(p, radius, first, first + count_[i], f);
     }
 
-    // The lists follow their points through a reordering: new point k is old point order[k].
-    // Uses scratch kept between calls (no allocation once grown).
+    // The lists follow their points through a reordering: new point k is old point order[k]
+    // (order may be a selection: the other points' lists are dropped). Uses scratch kept
+    // between calls (no allocation once grown).
     void permute(const std::vector<std::uint32_t>& order) {
-        scratchTriangles_.resize(triangles_.size());
-        scratchCount_.resize(count_.size());
+        scratchTriangles_.resize(order.size() * stride_);
+        scratchCount_.resize(order.size());
         for (std::size_t k = 0; k < order.size(); ++k) {
             scratchCount_[k] = count_[order[k]];
             const std::uint32_t* from = triangles_.data() + std::size_t(order[k]) * stride_;

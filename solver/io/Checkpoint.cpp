@@ -44,6 +44,22 @@ std::vector<To> convert(const std::vector<From>& v) {
     return {v.begin(), v.end()};
 }
 
+// The outflow tally as attributes outflow_mass, outflow_volume, outflow_count (absent in
+// checkpoints written before the outflow boundary: nothing has left).
+void writeOutflow(const hdf5::Group& g, const OutflowTally& t) {
+    g.setAttribute("outflow_mass", t.mass);
+    g.setAttribute("outflow_volume", t.volume);
+    g.setAttribute("outflow_count", t.count);
+}
+OutflowTally readOutflow(const hdf5::Group& g) {
+    OutflowTally t;
+    if (!g.hasAttribute("outflow_count")) return t;
+    t.mass = g.doubleAttribute("outflow_mass");
+    t.volume = g.doubleAttribute("outflow_volume");
+    t.count = g.intAttribute("outflow_count");
+    return t;
+}
+
 void writeGrains(const hdf5::Group& root, const GrainCheckpoint& c) {
     const hdf5::Group gg = root.createGroup("grains");
     const std::size_t n = c.grains.size();
@@ -61,6 +77,9 @@ void writeGrains(const hdf5::Group& root, const GrainCheckpoint& c) {
     dg.setAttribute("step_cap", c.stepCap);
     dg.setAttribute("contact_substep", d.contactSubstep);
     dg.setAttribute("history_capacity", std::int64_t(d.history.capacity));
+    writeOutflow(dg, d.outflow);
+    dg.setAttribute("radius_scale", d.radiusScale);
+    dg.setAttribute("contact_duration", d.contactDuration);
     writeVec3s(dg, "x_at_build", d.xAtBuild);
     dg.write("neighbour_start", convert<std::int64_t>(d.neighbourStart));
     dg.write("neighbours", convert<std::int64_t>(d.neighbours));
@@ -90,6 +109,9 @@ GrainCheckpoint readGrains(const hdf5::Group& root) {
     c.stepCap = dg.doubleAttribute("step_cap");
     if (dg.hasAttribute("contact_substep")) d.contactSubstep = dg.doubleAttribute("contact_substep");  // else older
     d.history.capacity = static_cast<int>(dg.intAttribute("history_capacity"));
+    d.outflow = readOutflow(dg);
+    if (dg.hasAttribute("radius_scale")) d.radiusScale = dg.doubleAttribute("radius_scale");  // else older: 0
+    if (dg.hasAttribute("contact_duration")) d.contactDuration = dg.doubleAttribute("contact_duration");
     d.xAtBuild = readVec3s(dg, "x_at_build");
     d.neighbourStart = convert<std::uint32_t>(dg.read<std::int64_t>("neighbour_start"));
     d.neighbours = convert<std::uint32_t>(dg.read<std::int64_t>("neighbours"));
@@ -124,6 +146,8 @@ void writeCheckpoint(const std::filesystem::path& file, const Particles& particl
         sg.setAttribute("step", c.state.step);
         sg.setAttribute("wall_impulse", std::vector<double>(c.state.wallImpulse.data(), c.state.wallImpulse.data() + 3));
         sg.write("part_forces", reinterpret_cast<const double*>(c.state.partForces.data()), {c.state.partForces.size(), 3});
+        writeOutflow(sg, c.state.outflow);
+        sg.setAttribute("contact_step", c.state.contactStep);
         const hdf5::Group rg = root.createGroup("run");
         for (const auto& [name, values] : c.run) rg.write(name, values);
         if (c.grains) writeGrains(root, *c.grains);
@@ -156,6 +180,8 @@ Checkpoint readCheckpoint(const std::filesystem::path& file, Particles& particle
     const std::size_t parts = sg.shape("part_forces").rows;
     c.state.partForces.resize(parts);
     sg.read("part_forces", reinterpret_cast<double*>(c.state.partForces.data()), {parts, 3});
+    c.state.outflow = readOutflow(sg);
+    if (sg.hasAttribute("contact_step")) c.state.contactStep = sg.doubleAttribute("contact_step");  // else older: 0
     const hdf5::Group rg = root.group("run");
     for (const std::string& name : rg.names()) c.run[name] = rg.read<double>(name);
     if (root.exists("grains")) c.grains = readGrains(root);

@@ -3,11 +3,13 @@
 // current order) plus the SolverState, so Solver::resume continues bit-identically.
 // One HDF5 file:
 //   /particles/<field>   every field of io::forEachParticleField, native type, n x k
-//   /state               attributes time, step, wall_impulse; dataset part_forces (parts x 3)
+//   /state               attributes time, step, wall_impulse, outflow_mass, outflow_volume,
+//                        outflow_count (the SPH outflow), contact_step; dataset part_forces (parts x 3)
 //   /run/<name>          the caller's own bookkeeping (output schedule, accumulators)
 //   /grains/<field>      coupled runs: every field of io::forEachGrainField, n x k
 //   /dem                 the DemStepper's state (DemState: Verlet lists, contact springs,
-//                        counters) and the coupling's step cap; absent without grains
+//                        counters, the grains' outflow tally and scales) and the coupling's
+//                        step cap; absent without grains
 //   attributes on /: part_names, material_names (joined by '\n'), fingerprint (a string
 //   the caller uses to refuse resuming a changed case).
 // Written to "<file>.tmp" and renamed, so an interrupted write leaves the previous

@@ -19,11 +19,11 @@ constexpr XdmfField kGrainFields[] = {
 }  // namespace
 
 void writeGrainSnapshot(const std::filesystem::path& file, const dem::Grains& G, double time, std::int64_t step,
-                        int dim, const std::vector<std::string>& materialNames) {
+                        int dim, const std::vector<std::string>& materialNames, const OutflowTally& outflow) {
     hdf5::File f = hdf5::File::create(file);
     const hdf5::Group& g = f.root();
     const std::size_t n = G.size();
-    writeSnapshotHeader(g, {time, step, dim, materialNames});
+    writeSnapshotHeader(g, {time, step, dim, materialNames, outflow});
     g.write("position", reinterpret_cast<const double*>(G.x.data()), {n, 3});
     g.write("velocity", toFloat3(G.v).data(), {n, 3});
     g.write("angular_velocity", toFloat3(G.w).data(), {n, 3});
@@ -46,6 +46,7 @@ GrainSnapshot readGrainSnapshot(const std::filesystem::path& file) {
     s.step = h.step;
     s.dim = h.dim;
     s.materialNames = h.materialNames;
+    s.outflow = h.outflow;
     const std::size_t n = g.shape("position").rows;
     dem::Grains& G = s.grains;
     auto vec3 = [&](const char* name, std::vector<Vec3>& out) {
@@ -88,9 +89,9 @@ void GrainSnapshotSeries::resumeAfter(std::size_t count) {
     writeXdmfIndex(xdmfFile(), "grains", list_, {std::begin(kGrainFields), std::end(kGrainFields)});
 }
 
-void GrainSnapshotSeries::write(const dem::Grains& grains, double time, std::int64_t step) {
+void GrainSnapshotSeries::write(const dem::Grains& grains, double time, std::int64_t step, const OutflowTally& outflow) {
     const auto rel = fileName(list_.size());
-    writeGrainSnapshot(dir_ / rel, grains, time, step, 3, materialNames_);
+    writeGrainSnapshot(dir_ / rel, grains, time, step, 3, materialNames_, outflow);
     list_.push_back({rel, time, step, grains.size()});
     writeXdmfIndex(xdmfFile(), "grains", list_, {std::begin(kGrainFields), std::end(kGrainFields)});
 }

@@ -2,7 +2,8 @@
 // Grain snapshots of a coupled run: snapshots/grains_NNNNNN.h5 beside the particle series
 // (same index, same times as particles_NNNNNN.h5), indexed by grains.xdmf beside
 // particles.xdmf. Datasets (n grains, SI units; attributes time s, step, dimension,
-// materials = grain material names joined by ','):
+// materials = grain material names joined by ',', and the grains' outflow so far,
+// SnapshotHeader.hpp):
 //   position          float64 n x 3   m
 //   velocity          float32 n x 3   m/s
 //   angular_velocity  float32 n x 3   rad/s
@@ -16,19 +17,21 @@
 #include <string>
 #include <vector>
 
+#include "solver/boundary/Outflow.hpp"
 #include "solver/dem/Grains.hpp"
 #include "solver/io/Xdmf.hpp"
 
 namespace sabo::solver::io {
 
 void writeGrainSnapshot(const std::filesystem::path& file, const dem::Grains& grains, double time, std::int64_t step,
-                        int dim, const std::vector<std::string>& materialNames);
+                        int dim, const std::vector<std::string>& materialNames, const OutflowTally& outflow = {});
 
 struct GrainSnapshot {
     double time = 0.0;
     std::int64_t step = 0;
     int dim = 3;
     std::vector<std::string> materialNames;
+    OutflowTally outflow;  // grains removed at the outflow boundary by then
     // x, v, w, radius, m, material, id and contacts (the total count) filled; inertia
     // 2/5 m R^2; f, torque, fExt and wallContacts zero.
     dem::Grains grains;
@@ -40,7 +43,7 @@ class GrainSnapshotSeries {
 public:
     GrainSnapshotSeries(std::filesystem::path dir, std::vector<std::string> materialNames);
     void resumeAfter(std::size_t count);  // as SnapshotSeries::resumeAfter
-    void write(const dem::Grains& grains, double time, std::int64_t step);
+    void write(const dem::Grains& grains, double time, std::int64_t step, const OutflowTally& outflow = {});
     const std::vector<SnapshotInfo>& snapshots() const { return list_; }
     std::filesystem::path xdmfFile() const { return dir_ / "grains.xdmf"; }
     static std::filesystem::path fileName(std::size_t index);

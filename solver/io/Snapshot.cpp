@@ -40,13 +40,14 @@ std::filesystem::path particleFile(std::size_t index) {
 }  // namespace
 
 void writeSnapshot(const std::filesystem::path& file, const Particles& p, double time, std::int64_t step, int dim,
-                   const std::vector<std::string>& materialNames, const std::vector<double>& volume) {
+                   const std::vector<std::string>& materialNames, const std::vector<double>& volume,
+                   const OutflowTally& outflow) {
     hdf5::File f = hdf5::File::create(file);
     const hdf5::Group& g = f.root();
     const std::size_t n = p.size();
     if (!volume.empty() && volume.size() != n)
         throw std::logic_error(fmt::format("writeSnapshot: {} volumes for {} particles", volume.size(), n));
-    writeSnapshotHeader(g, {time, step, dim, materialNames});
+    writeSnapshotHeader(g, {time, step, dim, materialNames, outflow});
     g.write("position", reinterpret_cast<const double*>(p.x.data()), {n, 3});
     g.write("velocity", toFloat3(p.v).data(), {n, 3});
     g.write("density", toFloat(p.rho));
@@ -73,6 +74,7 @@ Snapshot readSnapshot(const std::filesystem::path& file) {
     s.step = h.step;
     s.dim = h.dim;
     s.materialNames = h.materialNames;
+    s.outflow = h.outflow;
     const std::size_t n = g.shape("position").rows;
     Particles& P = s.particles;
     P.x.resize(n);
@@ -130,9 +132,10 @@ void SnapshotSeries::resumeAfter(std::size_t count) {
     writeXdmf(xdmfFile(), list_);
 }
 
-void SnapshotSeries::write(const Particles& p, double time, std::int64_t step, const std::vector<double>& volume) {
+void SnapshotSeries::write(const Particles& p, double time, std::int64_t step, const std::vector<double>& volume,
+                           const OutflowTally& outflow) {
     const auto rel = fileName(list_.size());
-    writeSnapshot(dir_ / rel, p, time, step, dim_, materialNames_, volume);
+    writeSnapshot(dir_ / rel, p, time, step, dim_, materialNames_, volume, outflow);
     list_.push_back({rel, time, step, p.size()});
     writeXdmf(xdmfFile(), list_);
 }

@@ -23,21 +23,25 @@
 #include <string>
 #include <vector>
 
+#include "solver/boundary/Outflow.hpp"
 #include "solver/core/Particles.hpp"
 #include "solver/io/Xdmf.hpp"
 
 namespace sabo::solver::io {
 
 // `volume`: each particle's volume (m^3), Solver::particleVolumes() (m / rho with the density
-// floor of solver/sph/DensityFloor.hpp); empty writes m / rho.
+// floor of solver/sph/DensityFloor.hpp); empty writes m / rho. `outflow`: the particles
+// removed at the outflow boundary so far (Solver::outflow(); attributes, SnapshotHeader.hpp).
 void writeSnapshot(const std::filesystem::path& file, const Particles& p, double time, std::int64_t step, int dim,
-                   const std::vector<std::string>& materialNames, const std::vector<double>& volume = {});
+                   const std::vector<std::string>& materialNames, const std::vector<double>& volume = {},
+                   const OutflowTally& outflow = {});
 
 struct Snapshot {
     double time = 0.0;
     std::int64_t step = 0;
     int dim = 3;
     std::vector<std::string> materialNames;
+    OutflowTally outflow;  // removed at the outflow boundary by then
     // x, v, rho, p, s, epsp, m, fc, material, id filled; a, drho, muEff zero.
     Particles particles;
     // The "volume" field, m^3 (m / rho for snapshots written before it existed).
@@ -58,7 +62,10 @@ public:
     // their files) and deletes later ones (written after the checkpoint we resume from).
     void resumeAfter(std::size_t count);
 
-    void write(const Particles& p, double time, std::int64_t step, const std::vector<double>& volume = {});
+    // The particle count may shrink from one snapshot to the next (the outflow): each file
+    // and each XDMF grid has its own.
+    void write(const Particles& p, double time, std::int64_t step, const std::vector<double>& volume = {},
+               const OutflowTally& outflow = {});
     const std::vector<SnapshotInfo>& snapshots() const { return list_; }
     std::filesystem::path xdmfFile() const { return dir_ / "particles.xdmf"; }
 

@@ -1,10 +1,14 @@
 #pragma once
 // The attributes every snapshot file carries on its root group, particle and grain series
-// alike: time (s), step, dimension and the material names joined by ','.
+// alike: time (s), step, dimension and the material names joined by ','; and what of the
+// series' phase has left through the outflow boundary by then (solver/boundary/Outflow.hpp):
+// outflow_mass_kg, outflow_volume_m3 (SPH m / rho0, grains solid), outflow_count (0 in
+// files written before it; released = in the file + outflow).
 #include <cstdint>
 #include <string>
 #include <vector>
 
+#include "solver/boundary/Outflow.hpp"
 #include "solver/io/Hdf5.hpp"
 
 namespace sabo::solver::io {
@@ -14,6 +18,7 @@ struct SnapshotHeader {
     std::int64_t step = 0;
     int dim = 3;
     std::vector<std::string> materialNames;
+    OutflowTally outflow;
 };
 
 void writeSnapshotHeader(const hdf5::Group& g, const SnapshotHeader& h);

@@ -491,3 +491,113 @@ TEST_CASE("simulate: bad grain input is rejected before the run, naming the key"
         CHECK_FALSE(fs::exists(out / "simulate"));
     }
 }
+
+TEST_CASE("simulate: water and grains leave a tilted plate through the outflow boundary; mass in + out = released; "
+          "stopped runs resume byte for byte", "[simulate][grains][outflow]") {
+    test::ScratchDir dir("sim-outflow");
+    const fs::path file = caseFile("plate_outflow3d");
+    const std::vector<std::string> tiny = {"--set", "simulate.end_time=0.12"};  // ~1,300 steps
+    const Run whole = simulate(file, dir / "whole", tiny);
+    INFO(whole.log);
+    REQUIRE(whole.exitCode == 0);
+    const fs::path out = dir / "whole/simulate";
+    const auto files = snapshotFiles(out, "particles_"), grainFiles = snapshotFiles(out, "grains_");
+    REQUIRE(files.size() >= 3);
+    REQUIRE(grainFiles.size() == files.size());
+    std::vector<solver::io::Snapshot> s;
+    std::vector<solver::io::GrainSnapshot> g;
+    for (const auto& f : files) s.push_back(solver::io::readSnapshot(f));
+    for (const auto& f : grainFiles) g.push_back(solver::io::readGrainSnapshot(f));
+    const auto& p0 = s.front().particles;
+    const auto& g0 = g.front().grains;
+    double m0 = 0, gm0 = 0;
+    for (double m : p0.m) m0 += m;
+    for (double m : g0.m) gm0 += m;
+    REQUIRE(s.front().outflow.count == 0);
+    const std::set<std::int64_t> ids0(p0.id.begin(), p0.id.end()), gids0(g0.id.begin(), g0.id.end());
+    // Every snapshot: what is in the run plus what has left = what was released (mass to
+    // rounding, counts exactly); the ids in the run only ever shrink; nothing kept lies
+    // beyond the plate's footprint (the removal follows every drift and advance).
+    double worstSlurry = 0, worstDebris = 0;
+    bool countsAdd = true, idsShrink = true, inside = true, xdmfCounts = true;
+    std::set<std::int64_t> idsBefore = ids0, gidsBefore = gids0;
+    const std::string xml = readText(out / "particles.xdmf"), gxml = readText(out / "grains.xdmf");
+    for (std::size_t k = 0; k < s.size(); ++k) {
+        const auto& P = s[k].particles;
+        const auto& G = g[k].grains;
+        double m = s[k].outflow.mass, gm = g[k].outflow.mass;
+        for (double x : P.m) m += x;
+        for (double x : G.m) gm += x;
+        worstSlurry = std::max(worstSlurry, std::abs(m - m0) / m0);
+        worstDebris = std::max(worstDebris, std::abs(gm - gm0) / gm0);
+        countsAdd &= P.size() + std::size_t(s[k].outflow.count) == p0.size() &&
+                     G.size() + std::size_t(g[k].outflow.count) == g0.size();
+        const std::set<std::int64_t> ids(P.id.begin(), P.id.end()), gids(G.id.begin(), G.id.end());
+        idsShrink &= std::includes(idsBefore.begin(), idsBefore.end(), ids.begin(), ids.end()) &&
+                     std::includes(gidsBefore.begin(), gidsBefore.end(), gids.begin(), gids.end());
+        idsBefore = ids, gidsBefore = gids;
+        for (const auto& x : P.x) inside &= x.x() >= 0 && x.x() <= 0.2 && x.y() >= 0 && x.y() <= 0.06;
+        for (const auto& x : G.x) inside &= x.x() >= 0 && x.x() <= 0.2 && x.y() >= 0 && x.y() <= 0.06;
+        // Each XDMF grid declares its own snapshot's count.
+        xdmfCounts &= xml.find(fmt::format("NumberOfElements=\"{}\"", P.size())) != std::string::npos &&
+                       gxml.find(fmt::format("NumberOfElements=\"{}\"", G.size())) != std::string::npos;
+    }
+    const auto& last = s.back();
+    INFO("slurry: " << last.outflow.count << " of " << p0.size() << " particles left (" << last.outflow.mass
+                    << " kg, " << last.outflow.volume << " m3); grains: " << g.back().outflow.count << " of "
+                    << g0.size() << "; worst mass balance error slurry " << worstSlurry << ", debris " << worstDebris);
+    CHECK(last.outflow.count > 50);  // a good part has left ...
+    CHECK(last.outflow.count < std::int64_t(p0.size()) / 2);  // ... and more is still on the plate
+    CHECK(g.back().outflow.count > 0);
+    CHECK(g.back().grains.size() > 0);
+    CHECK(worstSlurry < 1e-13);
+    CHECK(worstDebris < 1e-13);
+    CHECK(countsAdd);
+    CHECK(idsShrink);
+    CHECK(inside);
+    CHECK(xdmfCounts);
+    // The outflow volume of the slurry is its liquid volume m / rho0 (water: 1000 kg/m3).
+    CHECK(last.outflow.volume == Approx(last.outflow.mass / 1000.0).epsilon(1e-12));
+    // The run went on to its end; probes.csv and summary.json carry the same tallies.
+    const auto summary = nlohmann::json::parse(readText(out / "summary.json"));
+    CHECK(summary["end_time_s"].get<double>() >= 0.12);
+    CHECK(std::abs(summary["mass_change_relative"].get<double>()) < 1e-13);
+    CHECK(summary["outflow"]["slurry"]["outflow_particles"].get<std::int64_t>() == last.outflow.count);
+    CHECK(summary["outflow"]["debris"]["outflow_grains"].get<std::int64_t>() == g.back().outflow.count);
+    const std::string probes = readText(out / "probes.csv");
+    for (const char* col : {"outflow_slurry_kg", "outflow_slurry_m3", "outflow_particles", "outflow_debris_kg",
+                            "outflow_debris_solid_m3", "outflow_grains"})
+        CHECK(probes.find(col) != std::string::npos);
+    const std::string lastRow = probes.substr(probes.rfind('\n', probes.size() - 2) + 1);
+    CHECK(lastRow.find(fmt::format(",{},", last.outflow.count)) != std::string::npos);
+
+    // Stopped before anything has left and after some has (then more leaves before the
+    // end), and resumed: every output equals the uninterrupted run's.
+    for (const char* at : {"0.03", "0.08"}) {
+        INFO("stopped at t = " << at);
+        const fs::path o = dir / (std::string("stopped-") + at);
+        auto stoppedArgs = tiny;
+        stoppedArgs.insert(stoppedArgs.end(), {"--stop-at", at});
+        const Run stopped = simulate(file, o, stoppedArgs);
+        INFO(stopped.log);
+        REQUIRE(stopped.exitCode == 130);
+        auto resumeArgs = tiny;
+        resumeArgs.push_back("--resume");
+        const Run resumed = simulate(file, o, resumeArgs);
+        INFO(resumed.log);
+        REQUIRE(resumed.exitCode == 0);
+        checkIdentical(dir / "whole", o);
+        CHECK(sameBytes(out / "grains.xdmf", o / "simulate/grains.xdmf"));
+    }
+
+    // A block that starts outside the boundary is refused before the run.
+    const Run outside = simulate(file, dir / "outside", {"--set", "simulate.outflow_box=[0, 0, -1, 0.05, 0.06, 1]"});
+    INFO(outside.log);
+    CHECK(outside.exitCode == 2);
+    CHECK(outside.log.find("starts outside the outflow boundary") != std::string::npos);
+    CHECK_FALSE(fs::exists(dir / "outside/simulate"));
+    const Run badPart = simulate(file, dir / "badpart", {"--set", "simulate.outflow_part=floor"});
+    INFO(badPart.log);
+    CHECK(badPart.exitCode == 2);
+    CHECK(badPart.log.find("simulate.outflow_part") != std::string::npos);
+}

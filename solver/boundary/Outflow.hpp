@@ -1,0 +1,63 @@
+#pragma once
+// Outflow boundary: where material leaves the model (a terrain run's flow running off the
+// edge of the mapped area, a generic case's block sliding off its plate). SPH particles
+// and DEM grains found outside it are removed from the run (Solver, DemStepper: the arrays
+// are compacted, so they no longer cost anything) and their mass, volume and number are
+// added to an OutflowTally, so that released = in the model + outflow, exactly, per phase.
+// Without it they fall for ever beside the terrain (nothing is under them), reach hundreds
+// of m/s and cut the step until the run diverges (the free-slip Yohutagawa runs at 84.8 and
+// 109.5 s).
+//
+// The rule (any that is set): a point is out when
+//   - footprint: its plan position (x, y) is not over the footprint (PlanFootprint: the
+//     union of a surface's triangles seen from above; a terrain case: the terrain mesh,
+//     i.e. the DEM's valid area), or
+//   - box: it is outside the axis-aligned box [lo, hi] (2D runs: y not tested), or
+//   - floor: it is lower (z) than `floorZ` (a safety net: terrain cases take the lowest
+//     terrain point minus a margin, simulate.outflow_depth; material there has gone through
+//     the bed or off the model some other way).
+// The test reads the position alone, so removals are the same for any thread count and
+// in a resumed run.
+#include <cstdint>
+#include <limits>
+#include <optional>
+
+#include "solver/boundary/PlanFootprint.hpp"
+#include "solver/core/Vec3.hpp"
+
+namespace sabo::solver {
+
+struct OutflowBoundary {
+    std::optional<PlanFootprint> footprint;
+    struct Box {
+        Vec3 lo, hi;
+        bool testY = true;  // false in 2D (x-z) runs
+    };
+    std::optional<Box> box;
+    double floorZ = -std::numeric_limits<double>::infinity();  // m
+
+    bool active() const { return footprint || box || floorZ > -std::numeric_limits<double>::infinity(); }
+    // A non-finite position is not outflow: the run's divergence check must see it.
+    bool outside(const Vec3& x) const {
+        if (!x.allFinite()) return false;
+        if (x.z() < floorZ) return true;
+        if (box && (x.x() < box->lo.x() || x.x() > box->hi.x() || x.z() < box->lo.z() || x.z() > box->hi.z() ||
+                    (box->testY && (x.y() < box->lo.y() || x.y() > box->hi.y()))))
+            return true;
+        return footprint && !footprint->contains(x.x(), x.y());
+    }
+};
+
+// What has left through the outflow boundary so far, one phase (carried in checkpoints).
+struct OutflowTally {
+    double mass = 0.0;    // kg (2D: per metre of depth)
+    double volume = 0.0;  // m^3: SPH m / rho0 of its material (its liquid volume); grains their solid volume
+    std::int64_t count = 0;
+    void add(double m, double v) {
+        mass += m;
+        volume += v;
+        ++count;
+    }
+};
+
+}  // namespace sabo::solver
