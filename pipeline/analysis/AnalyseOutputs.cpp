@@ -89,6 +89,9 @@ json runJson(const RunAnalysis& a, const AnalysisSettings& s, const Observations
                          {"resting_in_source_kg", m.restingInSource}, {"moving_kg", m.moving},
                          {"left_kg", m.left}, {"residual_kg", m.residual()},
                          {"removed_particles", m.removedParticles}, {"removed_grains", m.removedGrains},
+                         {"outflow", {{"slurry_kg", m.slurryOutflow.mass}, {"slurry_m3", m.slurryOutflow.volume},
+                                      {"particles", m.slurryOutflow.count}, {"grains_kg", m.grainOutflow.mass},
+                                      {"grains_solid_m3", m.grainOutflow.volume}, {"grains", m.grainOutflow.count}}},
                          {"released_slurry_volume_m3", m.releasedSlurryVolume},
                          {"field_released_m3", orNull(obs.released)}};
     j["monitors"] = json::array();

@@ -56,9 +56,19 @@ void massBalance(std::ostream& o, const RunAnalysis& a, const Observations& obs)
       << fmt::format("| still moving | {} | {} |\n", f0(m.moving / 1000), pct(m.moving))
       << fmt::format("| left the domain ({} particles and {} grains removed, or off the DEM) | {} | {} |\n",
                      m.removedParticles, m.removedGrains, f0(m.left / 1000), pct(m.left))
+      << fmt::format("| of which through the outflow boundary (the edge of the model) | {} | {} |\n",
+                     f0((m.slurryOutflow.mass + m.grainOutflow.mass) / 1000), pct(m.slurryOutflow.mass + m.grainOutflow.mass))
       << fmt::format("| residual (released - the rest) | {:.3g} | {} |\n\n", m.residual() / 1000, pct(m.residual()))
       << fmt::format("Slurry released: {} m³ (field: {} m³ of flood water).\n\n", f0(m.releasedSlurryVolume),
                      opt0(obs.released));
+    if (m.slurryOutflow.count + m.grainOutflow.count > 0)
+        o << fmt::format("Outflow: {} m³ of slurry ({} particles, liquid volume m / ρ0) and {} m³ of grain solid ({} "
+                         "grains) reached the edge of the model (the plan extent of the terrain mesh, i.e. of the DEM, "
+                         "or fell below it) and were removed from the run by the end. This material left the mapped "
+                         "area: it is in no deposit, zone volume or hazard map from then on, and where it would have "
+                         "come to rest is not known (probes.csv outflow_* columns have its history).\n\n",
+                         f0(m.slurryOutflow.volume), m.slurryOutflow.count, f0(m.grainOutflow.volume),
+                         m.grainOutflow.count);
     if (m.released > 0 && m.moving > 0.05 * m.released)
         o << fmt::format("**{} of the material is still moving at the end of the run: the deposit is not final** "
                          "(the study's flow came to rest after about 550 s).\n\n",

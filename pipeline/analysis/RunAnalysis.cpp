@@ -71,6 +71,8 @@ MassBalance massBalance(const Heightfield& dem, const std::vector<const Zone*>& 
     };
     account(s0, s1, m.removedParticles);
     account(g0, g1, m.removedGrains);
+    m.slurryOutflow = s1.outflow;
+    m.grainOutflow = g1.outflow;
     for (double v : s0.volume) m.releasedSlurryVolume += v;
     return m;
 }

@@ -47,6 +47,9 @@ struct MassBalance {
     double restingInSource = 0;  // of which still in the source zone (never released, or not yet)
     double moving = 0;        // on the terrain, faster than restSpeed
     double left = 0;          // removed from the run (ids gone) or off the DEM
+    // Of `left`: what simulate's outflow boundary removed (the material that reached the edge
+    // of the model, simulate.outflow_*), per phase, from the last snapshots' attributes.
+    solver::OutflowTally slurryOutflow, grainOutflow;
     double residual() const { return released - deposited - moving - left; }
     double releasedSlurryVolume = 0;  // m3 at t = 0
     std::size_t removedParticles = 0, removedGrains = 0;

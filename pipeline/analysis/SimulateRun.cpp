@@ -82,6 +82,7 @@ Frame SimulateRun::particles(std::size_t index) const {
     const auto& P = s.particles;
     Frame f;
     f.time = s.time;
+    f.outflow = s.outflow;
     for (std::size_t i = 0; i < P.size(); ++i)
         f.add({P.x[i].x() + origin.x, P.x[i].y() + origin.y}, P.x[i].z(), P.v[i].norm(), P.m[i], s.volume[i], 0.0,
               P.id[i]);
@@ -94,6 +95,7 @@ Frame SimulateRun::grains(std::size_t index) const {
         const auto& G = s.grains;
         Frame f;
         f.time = s.time;
+        f.outflow = s.outflow;
         for (std::size_t i = 0; i < G.size(); ++i)
             f.add({G.x[i].x() + origin.x, G.x[i].y() + origin.y}, G.x[i].z(), G.v[i].norm(), G.m[i],
                   solver::dem::sphereVolume(G.radius[i]), G.radius[i], G.id[i]);

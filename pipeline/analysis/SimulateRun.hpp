@@ -7,6 +7,7 @@
 // Frames are returned in the terrain CRS (plan x_crs = x_local + origin), the frame of
 // the DEM and the zones.
 #include "pipeline/analysis/ProbeTable.hpp"
+#include "solver/boundary/Outflow.hpp"
 #include "terrain/Geometry.hpp"
 
 #include <nlohmann/json.hpp>
@@ -28,6 +29,9 @@ struct Frame {
     std::vector<double> volume;      // m3: SPH mass / density; grain sphere volume (solid)
     std::vector<double> radius;      // m: grains; 0 for SPH particles
     std::vector<std::int64_t> id;
+    // What of this phase had left the run through simulate's outflow boundary by then (the
+    // snapshot's attributes; zero for older runs): released = this frame + outflow.
+    solver::OutflowTally outflow;
     std::size_t size() const { return plan.size(); }
     double totalMass() const;
     void add(Vec2 plan, double z, double speed, double mass, double volume, double radius, std::int64_t id);

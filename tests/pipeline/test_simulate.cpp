@@ -492,7 +492,7 @@ TEST_CASE("simulate: bad grain input is rejected before the run, naming the key"
     }
 }
 
-TEST_CASE("simulate: water and grains leave a tilted plate through the outflow boundary; mass in + out = released; "
+TEST_CASE("simulate: water and grains leave a tilted plate through the outflow boundary, mass in + out = released, "
           "stopped runs resume byte for byte", "[simulate][grains][outflow]") {
     test::ScratchDir dir("sim-outflow");
     const fs::path file = caseFile("plate_outflow3d");

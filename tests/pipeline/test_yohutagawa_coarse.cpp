@@ -2,9 +2,10 @@
 // version of the case runs in the test suite in under 5 minutes and checks invariants):
 // build-terrain on the real points (2 m cells, 4 m mesh), simulate the slurry at L0 = 2 m
 // with the grains at 3 m for the first 66 s of the flow, then analyse. Invariants: mass
-// and count of slurry and grains exactly conserved in every snapshot; no slurry particle
-// or grain centre below the terrain mesh (the lowered bed under the sediment zone) nor off
-// it; grains entrained (some left the sediment zone); the flow reaches the check dam
+// and count of slurry and grains in the run plus what has left it through the outflow
+// boundary (the terrain's footprint; snapshot attributes) equal what was released, in
+// every snapshot; no slurry particle or grain centre below the terrain mesh (the lowered
+// bed under the sediment zone) nor off it; grains entrained (some left the sediment zone); the flow reaches the check dam
 // (front past chainage 750 m, a force on the dam) and the run survives the impact; analyse
 // reads the run. The physics parameters are the case file's own: only resolution and
 // times change.
@@ -127,10 +128,13 @@ TEST_CASE("Yohutagawa, coarse, end to end: mass kept, nothing below the terrain,
     double slurryMass0 = -1, grainMass0 = -1;
     double deepest = -std::numeric_limits<double>::infinity(), deepestGrain = deepest;  // m, surface minus centre
     std::size_t off = 0, n0 = 0, g0 = 0;
+    std::int64_t outflow = 0;  // particles and grains that left the model by the last snapshot
     for (std::size_t k = 0; k < particleFiles.size(); ++k) {
-        const auto s = solver::io::readSnapshot(particleFiles[k]).particles;
-        const auto g = solver::io::readGrainSnapshot(grainFiles[k]).grains;
-        double ms = 0, mg = 0;
+        const auto snap = solver::io::readSnapshot(particleFiles[k]);
+        const auto grainSnap = solver::io::readGrainSnapshot(grainFiles[k]);
+        const auto& s = snap.particles;
+        const auto& g = grainSnap.grains;
+        double ms = snap.outflow.mass, mg = grainSnap.outflow.mass;  // in the run + left it
         for (std::size_t i = 0; i < s.size(); ++i) {
             ms += s.m[i];
             const double z = ground.at(s.x[i].x(), s.x[i].y());
@@ -144,8 +148,9 @@ TEST_CASE("Yohutagawa, coarse, end to end: mass kept, nothing below the terrain,
             else deepestGrain = std::max(deepestGrain, z - g.x[i].z());
         }
         if (k == 0) slurryMass0 = ms, grainMass0 = mg, n0 = s.size(), g0 = g.size();
-        CHECK(s.size() == n0);
-        CHECK(g.size() == g0);
+        CHECK(s.size() + std::size_t(snap.outflow.count) == n0);
+        CHECK(g.size() + std::size_t(grainSnap.outflow.count) == g0);
+        outflow = snap.outflow.count + grainSnap.outflow.count;
         CHECK(ms == Approx(slurryMass0).epsilon(1e-12));
         CHECK(mg == Approx(grainMass0).epsilon(1e-12));
     }
@@ -165,7 +170,7 @@ TEST_CASE("Yohutagawa, coarse, end to end: mass kept, nothing below the terrain,
     std::cout << "Yohutagawa coarse: " << n0 << " SPH + " << g0 << " grains to t = " << summary["end_time_s"]
               << " s in " << summary["steps"] << " steps, " << wall << " s wall (2 threads); deepest below the terrain "
               << deepest << " m (slurry centres), " << deepestGrain << " m (grain centres); " << off
-              << " off the mesh; grains outside the sediment zone at the end " << left.back() << " (most " << *std::max_element(left.begin(), left.end()) << ") of " << g0 << "; front "
+              << " off the mesh; " << outflow << " left through the outflow boundary; grains outside the sediment zone at the end " << left.back() << " (most " << *std::max_element(left.begin(), left.end()) << ") of " << g0 << "; front "
               << front.front() << " -> " << front.back() << " m; peak force on the check dam " << damForce
               << " N; max speed " << summary["max_speed_m_s"] << " m/s\n";
     CHECK(off == 0);
