@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <map>
 
 namespace sabo::solver {
 
@@ -15,6 +16,7 @@ PlanFootprint::PlanFootprint(const TriangleSurface& s, int part) {
     double xlo = std::numeric_limits<double>::infinity(), ylo = xlo, xhi = -xlo, yhi = -xlo;
     zMin_ = xlo;
     double areaSum = 0;
+    std::vector<std::uint32_t> kept;  // surface triangle of each tri_
     for (std::size_t t = 0; t < s.triangles.size(); ++t) {
         if (part >= 0 && s.part[t] != part) continue;
         const Vec3 &a = s.nodes[s.triangles[t][0]], &b = s.nodes[s.triangles[t][1]], &c = s.nodes[s.triangles[t][2]];
@@ -24,6 +26,7 @@ PlanFootprint::PlanFootprint(const TriangleSurface& s, int part) {
         zMin_ = std::min({zMin_, a.z(), b.z(), c.z()});
         if (!(std::abs(twiceArea) > 1e-12 * size2)) continue;  // edge-on from above: no plan area
         tri_.push_back({a.x(), a.y(), b.x(), b.y(), c.x(), c.y(), 1.0 / twiceArea});
+        kept.push_back(std::uint32_t(t));
         areaSum += 0.5 * std::abs(twiceArea);
         xlo = std::min({xlo, a.x(), b.x(), c.x()}), xhi = std::max({xhi, a.x(), b.x(), c.x()});
         ylo = std::min({ylo, a.y(), b.y(), c.y()}), yhi = std::max({yhi, a.y(), b.y(), c.y()});
@@ -53,6 +56,47 @@ PlanFootprint::PlanFootprint(const TriangleSurface& s, int part) {
     binStart_ = count;
     binTri_.resize(binStart_.back());
     for (std::size_t k = 0; k < tri_.size(); ++k) forBins(tri_[k], [&](std::size_t b) { binTri_[count[b]++] = std::uint32_t(k); });
+    classifyBins(s, kept);
+}
+
+// The outline of the footprint lies on the edges where the covering changes: an edge of one
+// triangle (seen from above), a fold (two triangles of opposite plan orientation) or an
+// edge of more than two. A bin that no such edge comes near (its bounding box, padded) lies
+// wholly inside or wholly outside, as its centre does.
+void PlanFootprint::classifyBins(const TriangleSurface& s, const std::vector<std::uint32_t>& kept) {
+    struct Use {
+        int count = 0, orientation = 0;
+    };
+    std::map<std::pair<int, int>, Use> edges;
+    for (std::size_t k = 0; k < kept.size(); ++k) {
+        const auto& t = s.triangles[kept[k]];
+        const int sign = tri_[k].inv2A > 0 ? 1 : -1;
+        for (int e = 0; e < 3; ++e) {
+            const int a = t[e], b = t[(e + 1) % 3];
+            Use& u = edges[{std::min(a, b), std::max(a, b)}];
+            ++u.count;
+            u.orientation += sign;
+        }
+    }
+    binKind_.assign(std::size_t(nx_) * ny_, 0);
+    std::vector<std::uint8_t> crossed(binKind_.size(), 0);
+    const double pad = 1e-6 * cell_;
+    for (const auto& [e, u] : edges) {
+        if (u.count == 2 && u.orientation != 0) continue;  // inside one sheet
+        const Vec3 &a = s.nodes[e.first], &b = s.nodes[e.second];
+        const int i0 = std::clamp(int(std::floor((std::min(a.x(), b.x()) - pad - x0_) / cell_)), 0, nx_ - 1);
+        const int i1 = std::clamp(int(std::floor((std::max(a.x(), b.x()) + pad - x0_) / cell_)), 0, nx_ - 1);
+        const int j0 = std::clamp(int(std::floor((std::min(a.y(), b.y()) - pad - y0_) / cell_)), 0, ny_ - 1);
+        const int j1 = std::clamp(int(std::floor((std::max(a.y(), b.y()) + pad - y0_) / cell_)), 0, ny_ - 1);
+        for (int j = j0; j <= j1; ++j)
+            for (int i = i0; i <= i1; ++i) crossed[std::size_t(j) * nx_ + i] = 1;
+    }
+    for (int j = 0; j < ny_; ++j)
+        for (int i = 0; i < nx_; ++i) {
+            const std::size_t b = std::size_t(j) * nx_ + i;
+            if (crossed[b]) continue;
+            binKind_[b] = containsByTriangles(b, x0_ + (i + 0.5) * cell_, y0_ + (j + 0.5) * cell_) ? 1 : 2;
+        }
 }
 
 bool PlanFootprint::contains(double x, double y) const {
@@ -61,6 +105,13 @@ bool PlanFootprint::contains(double x, double y) const {
     if (!(fi < nx_ + 1.0 && fj < ny_ + 1.0)) return false;  // also NaN
     const int i = std::min(int(fi), nx_ - 1), j = std::min(int(fj), ny_ - 1);
     const std::size_t b = std::size_t(std::max(j, 0)) * nx_ + std::max(i, 0);
+    // A point beyond the last bins (within their rounding) is not in a whole bin.
+    const bool inGrid = fi >= 0 && fj >= 0 && fi < nx_ && fj < ny_;
+    if (inGrid && binKind_[b] != 0) return binKind_[b] == 1;
+    return containsByTriangles(b, x, y);
+}
+
+bool PlanFootprint::containsByTriangles(std::size_t b, double x, double y) const {
     for (std::uint32_t k = binStart_[b]; k < binStart_[b + 1]; ++k) {
         const Tri& t = tri_[binTri_[k]];
         // Barycentric coordinates of (x, y); all >= 0 inside (either orientation).

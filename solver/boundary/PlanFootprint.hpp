@@ -35,6 +35,13 @@ private:
     double x0_ = 0, y0_ = 0, cell_ = 1, zMin_ = 0;
     int nx_ = 0, ny_ = 0;
     std::vector<std::uint32_t> binStart_, binTri_;
+    // Per bin: wholly inside (1) or wholly outside (2) the footprint, or crossed by its outline
+    // (0: the triangles are tested). Most queries (a flow far from the model's edge, material
+    // long gone) end at the bin: on the Yohutagawa terrain (126,825 triangles) testing a bin's
+    // triangles took ~590 ns per random query.
+    std::vector<std::uint8_t> binKind_;
+    bool containsByTriangles(std::size_t bin, double x, double y) const;
+    void classifyBins(const TriangleSurface& s, const std::vector<std::uint32_t>& kept);
 };
 
 }  // namespace sabo::solver
