@@ -297,7 +297,10 @@ void Solver::removeOutflow() {
     if (leaving == 0) return;
     keep_.clear();
     for (std::size_t i = 0; i < n; ++i) {
-        if (outside_[i]) state_.outflow.add(P.m[i], P.m[i] / materials_[P.material[i]].rho0);
+        if (outside_[i]) {
+            state_.outflow.add(P.m[i], P.m[i] / materials_[P.material[i]].rho0);
+            warnIfBelowFloor(*outflow_, P.x[i], P.id[i], "particle");
+        }
         else keep_.push_back(std::uint32_t(i));
     }
     P.permute(keep_);

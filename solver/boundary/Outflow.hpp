@@ -46,7 +46,17 @@ struct OutflowBoundary {
             return true;
         return footprint && !footprint->contains(x.x(), x.y());
     }
+    // Out by the floor alone (over the footprint and inside the box, but below floorZ): it
+    // went through the walls rather than over the model's edge, a leak worth a warning.
+    bool belowFloorOnly(const Vec3& x) const {
+        OutflowBoundary planOnly = *this;
+        planOnly.floorZ = -std::numeric_limits<double>::infinity();
+        return x.allFinite() && x.z() < floorZ && !planOnly.outside(x);
+    }
 };
+
+// Logs (once per process and phase) a removal by the floor alone (belowFloorOnly).
+void warnIfBelowFloor(const OutflowBoundary& b, const Vec3& x, std::int64_t id, const char* what);
 
 // What has left through the outflow boundary so far, one phase (carried in checkpoints).
 struct OutflowTally {

@@ -148,8 +148,12 @@ std::size_t DemStepper::removeOutside(const OutflowBoundary& boundary) {
     const std::size_t n = G.size();
     keep_.clear();
     for (std::size_t i = 0; i < n; ++i) {
-        if (boundary.outside(G.x[i])) outflow_.add(G.m[i], sphereVolume(G.radius[i]));
-        else keep_.push_back(std::uint32_t(i));
+        if (boundary.outside(G.x[i])) {
+            outflow_.add(G.m[i], sphereVolume(G.radius[i]));
+            warnIfBelowFloor(boundary, G.x[i], G.id[i], "grain");
+        } else {
+            keep_.push_back(std::uint32_t(i));
+        }
     }
     const std::size_t m = keep_.size();
     if (m == n) return 0;

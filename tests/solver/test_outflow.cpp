@@ -213,6 +213,17 @@ TEST_CASE("SPH block sliding off a plate: kept + outflow = released, none beyond
     CHECK(std::adjacent_find(ids.begin(), ids.end()) == ids.end());
     CHECK((ids.empty() || (ids.front() >= 0 && ids.back() < std::int64_t(n0))));
 
+    // The floor is a safety net: below it over the plate is a leak (warned of), beside the
+    // plate is ordinary outflow over the edge.
+    solver::OutflowBoundary net = *over;
+    net.floorZ = -1.0;
+    CHECK(net.outside(Vec3(0.1, 0.1, -2.0)));
+    CHECK(net.belowFloorOnly(Vec3(0.1, 0.1, -2.0)));
+    CHECK(net.outside(Vec3(0.5, 0.1, -2.0)));
+    CHECK_FALSE(net.belowFloorOnly(Vec3(0.5, 0.1, -2.0)));
+    CHECK_FALSE(net.outside(Vec3(0.1, 0.1, -0.5)));
+    CHECK_FALSE(net.outside(Vec3(std::nan(""), 0.1, 0.0)));  // a NaN is the divergence check's
+
     // A boundary no particle reaches: the run is bit-identical to one without a boundary.
     auto far = std::make_shared<solver::OutflowBoundary>();
     far->box = solver::OutflowBoundary::Box{Vec3(-1, -1, -1), Vec3(1, 1, 1), true};
