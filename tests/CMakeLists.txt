@@ -21,7 +21,9 @@ foreach(module terrain mesh solver pipeline)
     endif()
     # Passive OpenMP waits: ctest runs tests side by side, and spinning barrier threads
     # of one test starve the others (pipeline/main.cpp sleepAtOpenMpBarriers).
-    catch_discover_tests(test_${module} TEST_PREFIX "${module}: "
+    # --warn NoTests: a name ctest cannot pass through (it splits at ";") must fail, not
+    # pass as "No test cases matched".
+    catch_discover_tests(test_${module} TEST_PREFIX "${module}: " EXTRA_ARGS --warn NoTests
       WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
       PROPERTIES ENVIRONMENT "OMP_WAIT_POLICY=passive")
   endif()

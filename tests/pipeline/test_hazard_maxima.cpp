@@ -64,7 +64,7 @@ TEST_CASE("hazard maxima: a layer gives its thickness and speed, maxima keep the
     CHECK(volume == Approx(10.0 * 20.0 * 2.0).epsilon(1e-9));
 }
 
-TEST_CASE("hazard maxima: off-terrain cells stay nodata; state round trip and GeoTIFFs keep the maps", "[hazard]") {
+TEST_CASE("hazard maxima: off-terrain cells stay nodata - state round trip and GeoTIFFs keep the maps", "[hazard]") {
     const GridSpec g = test::grid(0.0, 20.0, 1.0, 20, 20);
     Heightfield dem = test::functionDem(g, [](double x, double) { return 0.1 * x; }, Crs::fromUserInput("EPSG:32652"));
     for (int j = 0; j < 20; ++j) dem.at(19, j) = NAN;  // an eastern nodata column

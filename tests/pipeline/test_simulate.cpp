@@ -103,7 +103,7 @@ void checkIdentical(const fs::path& a, const fs::path& b) {
 
 }  // namespace
 
-TEST_CASE("simulate: 2D dam break; stopped and Ctrl-C'd runs resume to the uninterrupted result", "[simulate]") {
+TEST_CASE("simulate: 2D dam break - stopped and Ctrl-C'd runs resume to the uninterrupted result", "[simulate]") {
     test::ScratchDir dir("sim-db2d");
     const fs::path file = caseFile("dambreak2d");
     const std::vector<std::string> tiny = {"--set", "simulate.end_time=0.03"};  // 800 particles, ~600 steps
@@ -392,7 +392,7 @@ TEST_CASE("simulate: the dam-break surge flows around a 2D cylinder, not into it
     CHECK_FALSE(fs::exists(dir / "bad"));
 }
 
-TEST_CASE("simulate: grains settling in a water tank; grain outputs; stopped run resumes byte for byte", "[simulate][grains]") {
+TEST_CASE("simulate: grains settling in a water tank - grain outputs - stopped run resumes byte for byte", "[simulate][grains]") {
     test::ScratchDir dir("sim-grains");
     const fs::path file = caseFile("grains_tank3d");
     const std::vector<std::string> tiny = {"--set", "simulate.end_time=0.03"};

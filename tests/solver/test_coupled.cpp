@@ -119,7 +119,7 @@ TEST_CASE("coupled step: bit-identical for 1 and 2 threads", "[coupled][determin
     CHECK(a->debrisPartForces() == b->debrisPartForces());
 }
 
-TEST_CASE("coupled checkpoint: grains, contact springs and Verlet lists restored; the run continues bit-identically",
+TEST_CASE("coupled checkpoint: grains, contact springs and Verlet lists restored - the run continues bit-identically",
           "[coupled][io]") {
     sabo::test::ScratchDir dir("coupled_checkpoint");
     const auto file = dir.path() / "checkpoint.h5";
