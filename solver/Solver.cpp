@@ -140,7 +140,6 @@ void Solver::initialize() {
     updateNeighbours();
     findWallHits();
     updateKinematics(0.0);
-    updatePressure();
     computeRates();
     contactWalls(chooseTimeStep().dt);
     if (externalForces_) externalForces_(0.0);
@@ -159,14 +158,12 @@ StepInfo Solver::step() {
     if (!ready_) throw std::logic_error("Solver::step before initialize() or resume()");
     const StepLimit limit = chooseTimeStep();
     const double dt = limit.dt;
-    kick(0.5 * dt);
-    drift(dt);
+    kick(0.5 * dt, dt);
     ++state_.step;
     removeOutflow();
     updateNeighbours();
     findWallHits();
     updateKinematics(dt);
-    updatePressure();
     computeRates();
     contactWalls(dt);
     if (externalForces_) externalForces_(dt);
@@ -212,19 +209,15 @@ StepLimit Solver::chooseTimeStep() const {
         {kernel_.h(), config_.cfl, cMax, vMax, aMax, nuMax, dtContact_, std::min(config_.dt_max, stepCap_)});
 }
 
-void Solver::kick(double dt) {
+void Solver::kick(double dt, double driftDt) {
     Particles& P = particles_;
     forEachParticle(P.size(), [&](std::size_t i) {
         P.v[i] += dt * P.a[i];
+        if (driftDt != 0.0) P.x[i] += driftDt * P.v[i];
     });
     Vec3 f = Vec3::Zero();  // serial: a fixed summation order
     for (const Vec3& fi : P.fc) f += fi;
     state_.wallImpulse += dt * f;
-}
-
-void Solver::drift(double dt) {
-    Particles& P = particles_;
-    forEachParticle(P.size(), [&](std::size_t i) { P.x[i] += dt * P.v[i]; });
 }
 
 void Solver::updateNeighbours() {
@@ -387,15 +380,17 @@ int Solver::wallPlanes(std::size_t i, mirror_wall::Plane* planes) const {
 }
 
 void Solver::updatePressure() {
+    forEachParticle(particles_.size(), [&](std::size_t i) { updatePressure(i); });
+}
+
+void Solver::updatePressure(std::size_t i) {
     Particles& P = particles_;
-    forEachParticle(P.size(), [&](std::size_t i) {
-        const MaterialParams& mat = materials_[P.material[i]];
-        // At the pair density: the same pressure (p = p_cut below rho_cut either way), and the
-        // liquid's sound speed for the artificial viscosity and the step (DensityFloor.hpp).
-        P.p[i] = murnaghan::pressure(rhoPair_[i], mat);
-        soundSpeed_[i] = murnaghan::soundSpeed(rhoPair_[i], mat);
-        pOverRho2_[i] = P.p[i] / (rhoPair_[i] * rhoPair_[i]);
-    });
+    const MaterialParams& mat = materials_[P.material[i]];
+    // At the pair density: the same pressure (p = p_cut below rho_cut either way), and the
+    // liquid's sound speed for the artificial viscosity and the step (DensityFloor.hpp).
+    P.p[i] = murnaghan::pressure(rhoPair_[i], mat);
+    soundSpeed_[i] = murnaghan::soundSpeed(rhoPair_[i], mat);
+    pOverRho2_[i] = P.p[i] / (rhoPair_[i] * rhoPair_[i]);
 }
 
 // Density is a configuration variable, advanced with the positions (Monaghan 2005,
@@ -596,6 +591,7 @@ void Solver::updateKinematics(double dt) {
         P.rho[i] += dt * P.drho[i];
         rhoPair_[i] = pairDensity(i);
         sOverRho2_[i] = P.s[i] * (1.0 / (rhoPair_[i] * rhoPair_[i]));
+        updatePressure(i);  // here, not in a pass of its own: each pass costs a barrier
     });
 }
 

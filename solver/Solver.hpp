@@ -120,8 +120,9 @@ private:
 
     // Sub-steps of step(), in order.
     StepLimit chooseTimeStep() const;
-    void kick(double dt);
-    void drift(double dt);
+    // v += dt a, then (driftDt != 0) x += driftDt v: the opening kick and the drift in one
+    // pass (each pass costs a barrier).
+    void kick(double dt, double driftDt = 0.0);
     void updateNeighbours();
     void buildNeighbourLists();
     // The listed neighbours of i as arrays, for the loops vectorised across neighbours.
@@ -161,8 +162,9 @@ private:
         while (!((mask >> k) & 1u)) ++k;
         return wallVelocity_[i * maxWallHits + k];
     }
-    void updateKinematics(double dt);  // velocity gradient -> stress; density rate -> rho
+    void updateKinematics(double dt);  // velocity gradient -> stress; density rate -> rho, p
     void updatePressure();
+    void updatePressure(std::size_t i);  // p, sound speed, p / rho^2 from rhoPair_
     void computeRates();  // momentum (pressure, stress, artificial viscosity) + gravity
     void contactWalls(double dt);
 

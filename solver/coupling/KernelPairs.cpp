@@ -52,8 +52,8 @@ void KernelPairs::build(const std::vector<Vec3>& x, const CellGrid& grid, const 
 #pragma omp parallel for schedule(dynamic, 1) if (std::int64_t(n) >= dem::minParallelGrains)
     for (std::int64_t b = 0; b < count; ++b) {
         Block& B = blocks_[std::size_t(b)];
-        B.j.clear();
-        B.W.clear();
+        B.pairs = 0;
+        B.withGradients = gradients;
         if (B.candidates.empty()) B.candidates.resize(1024);
         const std::size_t last = std::min(n, std::size_t(b + 1) * blockSize);
         for (std::size_t k = std::size_t(b) * blockSize; k < last; ++k) {
@@ -62,20 +62,29 @@ void KernelPairs::build(const std::vector<Vec3>& x, const CellGrid& grid, const 
             while ((c = grid.collectNear(pk, support * (1.0 + collectMargin), B.candidates.data(),
                                          std::uint32_t(B.candidates.size() - 1))) > B.candidates.size())
                 B.candidates.resize(std::size_t(c) + c / 4 + 1);  // overflowed: grow and redo (rare)
-            begin_[k] = std::uint32_t(B.j.size());
-            for (std::uint32_t i = 0; i < c; ++i) {  // CellGrid::forEachNear's test
+            if (B.j.size() < B.pairs + c) {  // room for every candidate (grows, never shrinks)
+                B.j.resize(2 * (B.pairs + c));
+                B.W.resize(B.j.size());
+            }
+            begin_[k] = std::uint32_t(B.pairs);
+            // CellGrid::forEachNear's test, branch-free: every candidate is written, those within
+            // reach are kept (a branch mispredicted on a third of them).
+            std::uint32_t* js = B.j.data();
+            double* r2s = B.W.data();
+            std::size_t kept = B.pairs;
+            for (std::uint32_t i = 0; i < c; ++i) {
                 const std::uint32_t j = B.candidates[i];
                 const Vec3 d = pk - x[j];
                 const double r2 = d.squaredNorm();
-                if (r2 < r2max) {
-                    B.j.push_back(j);
-                    B.W.push_back(r2);
-                }
+                js[kept] = j;
+                r2s[kept] = r2;
+                kept += r2 < r2max ? 1 : 0;
             }
-            count_[k] = std::uint32_t(B.j.size()) - begin_[k];
+            count_[k] = std::uint32_t(kept - B.pairs);
+            B.pairs = kept;
         }
-        B.gradFactor.resize(gradients ? B.j.size() : 0);
-        storeKernelValues(kernel, B.W.data(), gradients ? B.gradFactor.data() : nullptr, std::uint32_t(B.j.size()));
+        if (gradients && B.gradFactor.size() < B.pairs) B.gradFactor.resize(B.j.size());
+        storeKernelValues(kernel, B.W.data(), gradients ? B.gradFactor.data() : nullptr, std::uint32_t(B.pairs));
     }
 }
 

@@ -42,13 +42,15 @@ public:
     Span of(std::size_t k) const {
         const Block& b = blocks_[k / blockSize];
         const std::uint32_t i = begin_[k];
-        return {b.j.data() + i, b.W.data() + i, b.gradFactor.empty() ? nullptr : b.gradFactor.data() + i, count_[k]};
+        return {b.j.data() + i, b.W.data() + i, b.withGradients ? b.gradFactor.data() + i : nullptr, count_[k]};
     }
     std::size_t pairCount() const;
 
 private:
     static constexpr std::size_t blockSize = 64;  // points per block (and per OpenMP chunk)
     struct Block {
+        std::size_t pairs = 0;  // in use of j, W (and gradFactor), which keep their size
+        bool withGradients = false;
         std::vector<std::uint32_t> j;
         std::vector<double> W, gradFactor;
         std::vector<std::uint32_t> candidates;  // scratch of one point's grid search

@@ -155,6 +155,20 @@ void RigidSurface::buildPseudoNormals() {
     }
 }
 
+[[gnu::noinline]] void RigidSurface::lowerBounds2(const Vec3& p, const std::uint32_t* t, int n, double* out) const {
+    const Bound* bound = bound_.data();
+    const double px = p.x(), py = p.y(), pz = p.z();
+#pragma omp simd
+    for (int k = 0; k < n; ++k) {
+        const Bound& b = bound[t[k]];
+        const double h = b.normal.x() * px + b.normal.y() * py + b.normal.z() * pz - b.offset;
+        const double qx = px - b.centre.x(), qy = py - b.centre.y(), qz = pz - b.centre.z();
+        const double inPlane = std::sqrt(std::max(qx * qx + qy * qy + qz * qz - h * h, 0.0));
+        const double beyond = std::max(inPlane - double(b.reach), 0.0);
+        out[k] = h * h + beyond * beyond;
+    }
+}
+
 std::uint32_t RigidSurface::candidatesNear(const Vec3& p, double radius, double skin, std::uint32_t* out,
                                            std::uint32_t capacity) const {
     const std::int64_t bin = binOf(p);

@@ -2,7 +2,9 @@
 // A fixed rigid triangle surface (MAT_RIGID shells) binned on a uniform grid for fast
 // closest-point queries within a fixed radius. Each triangle is listed in every bin its
 // bounding box, grown by the query radius, overlaps, so a query reads only its own bin.
+#include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
 #include <utility>
 #include <string>
@@ -85,17 +87,20 @@ public:
             best[slot] = h;
             beaten2[slot] = reach2(std::abs(h.distance));
         };
-        double lower2[batch];
+        double bound2[batch], lower2[batch];
         int inReach[batch];
         for (const std::uint32_t* k = first; k != last;) {
+            const int take = int(std::min<std::ptrdiff_t>(batch, last - k));
+            lowerBounds2(p, k, take, bound2);
             int m = 0, nearest = 0;
-            for (; k != last && m < batch; ++k) {
-                const double l2 = lowerBound2(p, int(*k));
+            for (int a = 0; a < take; ++a) {
+                const double l2 = bound2[a];
                 if (!(l2 < inReach2)) continue;
                 if (m == 0 || l2 < lower2[nearest]) nearest = m;
                 lower2[m] = l2;
-                inReach[m++] = int(*k);
+                inReach[m++] = int(k[a]);
             }
+            k += take;
             if (m == 0) continue;
             consider(inReach[nearest], lower2[nearest]);
             for (int a = 0; a < m; ++a)
@@ -123,6 +128,10 @@ private:
         const double beyond = std::max(inPlane - double(b.reach), 0.0);
         return h * h + beyond * beyond;
     }
+    // lowerBound2 of the n triangles t[0 .. n) to out, 8 at a time (where the query spent
+    // three quarters of its time, one triangle at a time). Its rounding may differ from
+    // lowerBound2's in the last bit: the margins of reach2 cover that.
+    void lowerBounds2(const Vec3& p, const std::uint32_t* t, int n, double* out) const;
     // The squared reach that keeps round-off from skipping a triangle at distance d.
     static double reach2(double d) {
         const double r = d * (1.0 + 1e-9) + 1e-12;
