@@ -242,6 +242,7 @@ void Solver::buildNeighbourLists() {
     for (;;) {
         nbr_.resize(n * nbrStride_);
         nbrGradFactor_.resize(n * nbrStride_);
+        imageSelected_.resize(n * nbrStride_);
         std::uint32_t most = 0;
         const auto count = static_cast<std::int64_t>(n);
         const double* X = P.x.data()->data();
@@ -453,15 +454,19 @@ Vec3 Solver::sumFluidMomentum(std::size_t i) const {
 // Most neighbours have no image within the support (they lie far from the wall), so the
 // image sums run over a selection: a branch-free compaction of the listed j whose image
 // across the set lies in front of every plane and within 2h, in list order.
-template <class F>
-void Solver::forEachImageSet(std::size_t i, const mirror_wall::Plane* planes, F&& f) const {
+// The kinematics pass makes the selections and keeps them as one bit per set and list
+// entry (imageSelected_); the rates pass, at the same positions, lists and planes, reads
+// them back instead of mirroring every neighbour again.
+template <bool Replay, class F>
+void Solver::forEachImageSet(std::size_t i, const mirror_wall::Plane* planes, F&& f) {
     static thread_local std::vector<std::uint32_t> selected;  // grows once per thread
     const NeighbourList nb = listedNeighbours(i);
     if (selected.size() < nb.count) selected.resize(nbrStride_);
+    std::uint16_t* bits = imageSelected_.data() + i * nbrStride_;
     const double* X = particles_.x.data()->data();
     const Xyz xi = xyz(particles_.x[i]);
     const double R2 = kernel_.support() * kernel_.support();
-    auto call = [&]<int NP>(unsigned mask) {
+    auto call = [&]<int NP>(unsigned mask, int s) {
         mirror_wall::PlaneSet<NP> set;
         int q = 0;
         for (unsigned k = 0; mask >> k; ++k)
@@ -470,21 +475,31 @@ void Solver::forEachImageSet(std::size_t i, const mirror_wall::Plane* planes, F&
                 set.d[q++] = planes[k].d;
             }
         std::uint32_t count = 0;
-        for (std::uint32_t k = 0; k < nb.count; ++k) {
-            Xyz xim, shift;
-            const bool inFront = mirror_wall::image(set, minus(xi, at(X, nb.j[k])), xim, shift);
-            selected[count] = nb.j[k];
-            count += (inFront && xim.dot(xim) < R2) ? 1u : 0u;
+        if constexpr (Replay) {
+            for (std::uint32_t k = 0; k < nb.count; ++k) {
+                selected[count] = nb.j[k];
+                count += (bits[k] >> s) & 1u;
+            }
+        } else {
+            const std::uint16_t keep = s == 0 ? 0 : 0xffff;  // the first set clears the bits
+            for (std::uint32_t k = 0; k < nb.count; ++k) {
+                Xyz xim, shift;
+                const bool inFront = mirror_wall::image(set, minus(xi, at(X, nb.j[k])), xim, shift);
+                const unsigned in = (inFront && xim.dot(xim) < R2) ? 1u : 0u;
+                selected[count] = nb.j[k];
+                count += in;
+                bits[k] = std::uint16_t((bits[k] & keep) | (in << s));
+            }
         }
         f(set, mask, selected.data(), count);
     };
-    for (int k = 0; k < imageCount_[i]; ++k) {
-        const unsigned mask = imageMask_[i * maxImages + k];
+    for (int s = 0; s < imageCount_[i]; ++s) {
+        const unsigned mask = imageMask_[i * maxImages + s];
         switch (mirror_wall::planeCount(mask)) {
-            case 1: call.template operator()<1>(mask); break;
-            case 2: call.template operator()<2>(mask); break;
-            case 3: call.template operator()<3>(mask); break;
-            default: call.template operator()<maxWallHits>(mask); break;
+            case 1: call.template operator()<1>(mask, s); break;
+            case 2: call.template operator()<2>(mask, s); break;
+            case 3: call.template operator()<3>(mask, s); break;
+            default: call.template operator()<maxWallHits>(mask, s); break;
         }
     }
 }
@@ -571,7 +586,7 @@ void Solver::updateKinematics(double dt) {
         if (imageCount_[i] > 0) {  // mirror images of the neighbours (and of i) behind walls
             mirror_wall::Plane planes[maxWallHits];
             wallPlanes(i, planes);
-            forEachImageSet(i, planes, [&](const auto& set, unsigned mask, const std::uint32_t* js, std::uint32_t count) {
+            forEachImageSet<false>(i, planes, [&](const auto& set, unsigned mask, const std::uint32_t* js, std::uint32_t count) {
                 sumImageKinematics(i, set, js, count, imageWallVelocity(i, mask), L, drho);
             });
         }
@@ -606,7 +621,7 @@ void Solver::computeRates() {
         Vec3* wallAcc = &wallForce_[i * maxWallHits];
         for (int k = 0; k < nPlanes; ++k) wallAcc[k] = Vec3::Zero();
         if (imageCount_[i] > 0) {  // mirror images: their force is the walls' force
-            forEachImageSet(i, planes, [&](const auto& set, unsigned mask, const std::uint32_t* js, std::uint32_t count) {
+            forEachImageSet<true>(i, planes, [&](const auto& set, unsigned mask, const std::uint32_t* js, std::uint32_t count) {
                 pairs += count;
                 const Vec3 share = sumImageMomentum(i, set, js, count, imageWallVelocity(i, mask)) /
                                    double(mirror_wall::planeCount(mask));

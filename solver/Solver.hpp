@@ -150,8 +150,9 @@ private:
                           std::uint32_t count, const Vec3& wallVelocity) const;
     // f(planeSet, mask, js, count) for each image plane set of i (NP = planes in the set,
     // 1 to 4), js the neighbours whose image lies in front of the planes within 2h.
-    template <class F>
-    void forEachImageSet(std::size_t i, const mirror_wall::Plane* planes, F&& f) const;
+    // Replay: the selections the last !Replay call made for i (same positions and lists).
+    template <bool Replay, class F>
+    void forEachImageSet(std::size_t i, const mirror_wall::Plane* planes, F&& f);
     void findWallHits();  // nearest wall parts within 2h of each particle, kept for the step
     int wallPlanes(std::size_t i, mirror_wall::Plane* planes) const;  // from the hits of i
     // Velocity of the wall behind the mirror image `mask` of i's neighbours (its first
@@ -231,6 +232,8 @@ private:
     std::vector<Vec3> wallForce_;  // N, per hit slot: mirror-image force (computeRates), then + penalty (contactWalls)
     static constexpr int maxImages = (1 << maxWallHits) - 1;
     std::vector<std::uint8_t> imageMask_, imageCount_;  // per particle: plane sets to mirror across
+    static_assert(maxImages <= 16);
+    std::vector<std::uint16_t> imageSelected_;  // per list entry: bit s = in image set s's selection
 };
 
 }  // namespace sabo::solver
