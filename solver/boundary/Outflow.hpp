@@ -38,20 +38,16 @@ struct OutflowBoundary {
 
     bool active() const { return footprint || box || floorZ > -std::numeric_limits<double>::infinity(); }
     // A non-finite position is not outflow: the run's divergence check must see it.
-    bool outside(const Vec3& x) const {
-        if (!x.allFinite()) return false;
-        if (x.z() < floorZ) return true;
+    bool outside(const Vec3& x) const { return x.allFinite() && (x.z() < floorZ || outsidePlan(x)); }
+    // Out by the floor alone (over the footprint and inside the box, but below floorZ): it
+    // went through the walls rather than over the model's edge, a leak worth a warning.
+    bool belowFloorOnly(const Vec3& x) const { return x.allFinite() && x.z() < floorZ && !outsidePlan(x); }
+    // Outside the box or off the footprint (the floor not tested).
+    bool outsidePlan(const Vec3& x) const {
         if (box && (x.x() < box->lo.x() || x.x() > box->hi.x() || x.z() < box->lo.z() || x.z() > box->hi.z() ||
                     (box->testY && (x.y() < box->lo.y() || x.y() > box->hi.y()))))
             return true;
         return footprint && !footprint->contains(x.x(), x.y());
-    }
-    // Out by the floor alone (over the footprint and inside the box, but below floorZ): it
-    // went through the walls rather than over the model's edge, a leak worth a warning.
-    bool belowFloorOnly(const Vec3& x) const {
-        OutflowBoundary planOnly = *this;
-        planOnly.floorZ = -std::numeric_limits<double>::infinity();
-        return x.allFinite() && x.z() < floorZ && !planOnly.outside(x);
     }
 };
 
