@@ -549,17 +549,14 @@ std::unique_ptr<solver::CoupledSolver> buildCoupledSolver(const SimulationCase& 
     if (const auto outflow = outflowBoundary(sc)) {
         run->setOutflow(outflow);
         // Nothing may start outside (it would be outflow at once): checked before any output.
-        auto check = [&](const std::vector<Vec3>& x, const char* what) {
-            for (const Vec3& p : x)
-                if (outflow->outside(p))
-                    throw InputError(fmt::format("{}: a {} at {} starts outside the outflow boundary (simulate.outflow_part "
-                                                 "\"{}\", outflow_box, outflow_depth): it would leave the run at once; "
-                                                 "move it inside the model or widen the boundary",
-                                                 sc.file, what, text(p), sc.outflow.part));
-        };
         if (fillParticles) {
-            check(run->sph().particles().x, "fluid particle");
-            check(run->dem().grains().x, "grain");
+            const std::string remedy = fmt::format("move it inside the model or widen the boundary (simulate.outflow_part "
+                                                   "\"{}\", outflow_box, outflow_depth)",
+                                                   sc.outflow.part);
+            solver::requireInside(*outflow, run->sph().particles().x, run->sph().particles().id,
+                                  sc.file + ": fluid particle", remedy);
+            solver::requireInside(*outflow, run->dem().grains().x, run->dem().grains().id, sc.file + ": grain",
+                                  remedy);
         }
     }
     return run;

@@ -68,13 +68,7 @@ void CoupledSolver::prepare(const dem::DemState* resumeFrom) {
 }
 
 void CoupledSolver::initialize() {
-    if (outflow_)
-        for (std::size_t k = 0; k < dem_.grains().size(); ++k)
-            if (outflow_->outside(dem_.grains().x[k]))
-                throw InputError(fmt::format("grain {} at ({}, {}, {}) m starts outside the outflow boundary (it would "
-                                             "leave the run at once): move the grains inside the model",
-                                             dem_.grains().id[k], dem_.grains().x[k].x(), dem_.grains().x[k].y(),
-                                             dem_.grains().x[k].z()));
+    if (outflow_) requireInside(*outflow_, dem_.grains().x, dem_.grains().id, "grain", "move the grains inside the model");
     prepare(nullptr);
     sph_.initialize();  // runs couple(0): the coupling forces at t = 0
 }

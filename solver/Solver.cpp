@@ -130,13 +130,7 @@ void Solver::initialize() {
     state_ = SolverState{};
     state_.partForces.assign(partNames_.size(), Vec3::Zero());
     state_.contactStep = dtContact_;
-    if (outflow_)
-        for (std::size_t i = 0; i < particles_.size(); ++i)
-            if (outflow_->outside(particles_.x[i]))
-                throw InputError(fmt::format("particle {} at ({}, {}, {}) m starts outside the outflow boundary (it "
-                                             "would leave the run at once): move the fluid inside the model",
-                                             particles_.id[i], particles_.x[i].x(), particles_.x[i].y(),
-                                             particles_.x[i].z()));
+    if (outflow_) requireInside(*outflow_, particles_.x, particles_.id, "particle", "move the fluid inside the model");
     updateNeighbours();
     findWallHits();
     updateKinematics(0.0);

@@ -2,9 +2,21 @@
 
 #include <atomic>
 #include <cstring>
+#include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
+#include "terrain/Error.hpp"
+
 namespace sabo::solver {
+
+void requireInside(const OutflowBoundary& b, const std::vector<Vec3>& x, const std::vector<std::int64_t>& id,
+                   std::string_view what, std::string_view remedy) {
+    for (std::size_t i = 0; i < x.size(); ++i)
+        if (b.outside(x[i]))
+            throw InputError(fmt::format("{} {} at ({:.3f}, {:.3f}, {:.3f}) m starts outside the outflow boundary: it "
+                                         "would leave the run at once; {}",
+                                         what, id[i], x[i].x(), x[i].y(), x[i].z(), remedy));
+}
 
 void warnIfBelowFloor(const OutflowBoundary& b, const Vec3& x, std::int64_t id, const char* what) {
     static std::atomic<bool> particle{false}, grain{false};

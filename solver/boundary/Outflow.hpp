@@ -21,6 +21,8 @@
 #include <cstdint>
 #include <limits>
 #include <optional>
+#include <string_view>
+#include <vector>
 
 #include "solver/boundary/PlanFootprint.hpp"
 #include "solver/core/Vec3.hpp"
@@ -50,6 +52,11 @@ struct OutflowBoundary {
         return footprint && !footprint->contains(x.x(), x.y());
     }
 };
+
+// Nothing may start outside the boundary (it would be outflow at once): throws
+// sabo::InputError naming `what`, the first such point's id and position, and `remedy`.
+void requireInside(const OutflowBoundary& b, const std::vector<Vec3>& x, const std::vector<std::int64_t>& id,
+                   std::string_view what, std::string_view remedy);
 
 // Logs (once per process and phase) a removal by the floor alone (belowFloorOnly).
 void warnIfBelowFloor(const OutflowBoundary& b, const Vec3& x, std::int64_t id, const char* what);
