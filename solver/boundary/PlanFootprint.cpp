@@ -10,6 +10,13 @@ namespace sabo::solver {
 namespace {
 constexpr double kTolerance = 1e-9;  // of a barycentric coordinate
 constexpr std::int64_t kMaxBins = 4'000'000;
+
+// Bins [i0, i1] along one axis (n bins of `cell` from `origin`) that [lo, hi] padded by
+// `pad` touches.
+void binRange(double lo, double hi, double pad, double origin, double cell, int n, int& i0, int& i1) {
+    i0 = std::clamp(int(std::floor((lo - pad - origin) / cell)), 0, n - 1);
+    i1 = std::clamp(int(std::floor((hi + pad - origin) / cell)), 0, n - 1);
+}
 }  // namespace
 
 PlanFootprint::PlanFootprint(const TriangleSurface& s, int part) {
@@ -39,15 +46,11 @@ PlanFootprint::PlanFootprint(const TriangleSurface& s, int part) {
     x0_ = xlo, y0_ = ylo;
     nx_ = int((xhi - xlo) / cell_) + 1, ny_ = int((yhi - ylo) / cell_) + 1;
     const double pad = kTolerance * cell_;  // a point on a triangle's edge finds it from either bin
-    auto range = [&](double lo, double hi, double origin, int n, int& i0, int& i1) {
-        i0 = std::clamp(int(std::floor((lo - pad - origin) / cell_)), 0, n - 1);
-        i1 = std::clamp(int(std::floor((hi + pad - origin) / cell_)), 0, n - 1);
-    };
     std::vector<std::uint32_t> count(std::size_t(nx_) * ny_ + 1, 0);
     auto forBins = [&](const Tri& t, auto&& f) {
         int i0, i1, j0, j1;
-        range(std::min({t.ax, t.bx, t.cx}), std::max({t.ax, t.bx, t.cx}), x0_, nx_, i0, i1);
-        range(std::min({t.ay, t.by, t.cy}), std::max({t.ay, t.by, t.cy}), y0_, ny_, j0, j1);
+        binRange(std::min({t.ax, t.bx, t.cx}), std::max({t.ax, t.bx, t.cx}), pad, x0_, cell_, nx_, i0, i1);
+        binRange(std::min({t.ay, t.by, t.cy}), std::max({t.ay, t.by, t.cy}), pad, y0_, cell_, ny_, j0, j1);
         for (int j = j0; j <= j1; ++j)
             for (int i = i0; i <= i1; ++i) f(std::size_t(j) * nx_ + i);
     };
@@ -84,10 +87,9 @@ void PlanFootprint::classifyBins(const TriangleSurface& s, const std::vector<std
     for (const auto& [e, u] : edges) {
         if (u.count == 2 && u.orientation != 0) continue;  // inside one sheet
         const Vec3 &a = s.nodes[e.first], &b = s.nodes[e.second];
-        const int i0 = std::clamp(int(std::floor((std::min(a.x(), b.x()) - pad - x0_) / cell_)), 0, nx_ - 1);
-        const int i1 = std::clamp(int(std::floor((std::max(a.x(), b.x()) + pad - x0_) / cell_)), 0, nx_ - 1);
-        const int j0 = std::clamp(int(std::floor((std::min(a.y(), b.y()) - pad - y0_) / cell_)), 0, ny_ - 1);
-        const int j1 = std::clamp(int(std::floor((std::max(a.y(), b.y()) + pad - y0_) / cell_)), 0, ny_ - 1);
+        int i0, i1, j0, j1;
+        binRange(std::min(a.x(), b.x()), std::max(a.x(), b.x()), pad, x0_, cell_, nx_, i0, i1);
+        binRange(std::min(a.y(), b.y()), std::max(a.y(), b.y()), pad, y0_, cell_, ny_, j0, j1);
         for (int j = j0; j <= j1; ++j)
             for (int i = i0; i <= i1; ++i) crossed[std::size_t(j) * nx_ + i] = 1;
     }
