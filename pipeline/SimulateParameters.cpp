@@ -98,7 +98,13 @@ std::vector<ParamSpec> simulateParameters() {
         {.key = "simulate.contact.sofscl", .type = T::Number, .defaultValue = c.contact.sofscl, .min = 0, .max = 1,
          .doc = "Soft-constraint scale: contact stiffness at least SOFSCL m / dt^2."},
         {.key = "simulate.contact.friction", .type = T::Number, .defaultValue = c.contact.friction, .min = 0,
-         .max = 2, .doc = "Coulomb friction coefficient between fluid particles and walls: tangential force at most mu N, N the wall's whole normal push (mirror images and penalty)."},
+         .max = 2, .doc = "Coulomb friction coefficient between fluid particles and walls: tangential force at most mu N, N the wall's whole normal push (mirror images and penalty). With friction_weakening_speed set, its value at rest."},
+        {.key = "simulate.contact.friction_weakened", .type = T::Number, .defaultValue = c.contact.friction_weakened,
+         .min = 0, .max = 2, .doc = "mu_w, the fluid-wall friction at high slip speed v: mu(v) = mu_w + (mu - mu_w) / (1 + v / U_w) "
+                "(velocity weakening, Lucas, Mangeney & Ampuero 2014); at most simulate.contact.friction."},
+        {.key = "simulate.contact.friction_weakening_speed", .type = T::Number, .unit = "m/s",
+         .defaultValue = c.contact.friction_weakening_speed, .min = 0, .max = inf, .minExclusive = true,
+         .doc = "U_w, the slip speed at which mu is halfway from its value at rest to mu_w; inf = constant mu (no weakening)."},
         {.key = "simulate.contact.no_slip", .type = T::Boolean, .defaultValue = c.contact.no_slip,
          .doc = "No-slip walls for the fluid: mirror images carry 2 v_wall - v in the viscous terms (Adami et al. "
                 "2012); false: free slip."},

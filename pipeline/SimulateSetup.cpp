@@ -56,6 +56,8 @@ solver::SolverConfig readConfig(const CaseFile& cf, double particleSpacing) {
     c.contact.penalty_alpha = cf.number("simulate.contact.penalty_alpha");
     c.contact.sofscl = cf.number("simulate.contact.sofscl");
     c.contact.friction = cf.number("simulate.contact.friction");
+    c.contact.friction_weakened = cf.number("simulate.contact.friction_weakened");
+    c.contact.friction_weakening_speed = cf.number("simulate.contact.friction_weakening_speed");
     c.contact.damping_ratio = cf.number("simulate.contact.damping_ratio");
     c.contact.no_slip = cf.boolean("simulate.contact.no_slip");
     c.validate(cf.file().string() + ": simulate");
@@ -392,6 +394,10 @@ std::string SimulationCase::fingerprint() const {
                                 c.gravity.z(), c.cfl, c.dt_max, c.av_alpha, c.av_beta, c.delta_sph, c.reorder_interval,
                                 c.contact.penalty_alpha, c.contact.sofscl, c.contact.friction, c.contact.damping_ratio);
     if (c.contact.no_slip) f += " no_slip";
+    // Only when on, so checkpoints of constant-mu runs still resume.
+    if (std::isfinite(c.contact.friction_weakening_speed))
+        f += fmt::format(" friction_weakening={:.17g},{:.17g}", c.contact.friction_weakened,
+                         c.contact.friction_weakening_speed);
     if (!c.density_floor) f += " no_density_floor";
     if (outflow.active())
         f += fmt::format(" outflow={}:{}:{:.17g}", outflow.part,

@@ -653,8 +653,7 @@ void Solver::contactWalls(double dt) {
             const auto& [hit, w] = wallHits_[slot];
             Vec3& fw = wallForce_[slot];
             fw += surface_contact::force(walls_[w], hit, slave, dt, config_.contact);
-            fw += wall_friction::coulomb(slave.v, hit.normal, fw.dot(hit.normal), P.m[i], dt,
-                                         config_.contact.friction);
+            fw += wall_friction::coulomb(slave.v, hit.normal, fw.dot(hit.normal), P.m[i], dt, config_.contact);
             f += fw;
         }
         // Plane flow: rounding in the closest point must not push y off 0 (a 2D run

@@ -19,6 +19,10 @@ void SolverConfig::validate(const std::string& where) const {
     requireInRange(where, "contact.penalty_alpha", contact.penalty_alpha, 0.0, 10.0);
     requireInRange(where, "contact.sofscl", contact.sofscl, 0.0, 1.0);
     requireInRange(where, "contact.friction", contact.friction, 0.0, 2.0);
+    requireAtLeast(where, "contact.friction_weakened", contact.friction_weakened, 0.0, ">= 0");
+    requireAtMost(where, "contact.friction_weakened", contact.friction_weakened, contact.friction,
+                  "at most contact.friction (weakening lowers mu from its value at rest)");
+    requireGreater(where, "contact.friction_weakening_speed", contact.friction_weakening_speed, 0.0, "> 0 m/s");
     requireInRange(where, "contact.damping_ratio", contact.damping_ratio, 0.0, 1.0);
     requireAtLeast(where, "reorder_interval", reorder_interval, 1.0, ">= 1");
 }

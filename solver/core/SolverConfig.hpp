@@ -13,7 +13,12 @@ namespace sabo::solver {
 struct ContactParams {
     double penalty_alpha = 0.1;  // segment penalty scale alpha (LS-DYNA SLSFAC), [0, 10]
     double sofscl = 0.1;         // soft-constraint scale: K >= SOFSCL m / dt^2, [0, 1]
-    double friction = 0.0;       // Coulomb coefficient mu (SPH-terrain 0 in the paper), [0, 2]
+    double friction = 0.0;       // Coulomb coefficient mu (SPH-terrain 0 in the paper), [0, 2];
+                                 // with weakening, its value at rest (slip speed 0)
+    // Velocity weakening (Lucas, Mangeney & Ampuero 2014, Nat. Commun. 5:3417):
+    // mu(v) = mu_w + (mu - mu_w) / (1 + v / U_w), v the slip speed. U_w = inf: constant mu.
+    double friction_weakened = 0.0;  // mu_w, the limit at high slip speed, [0, friction]
+    double friction_weakening_speed = std::numeric_limits<double>::infinity();  // U_w, m/s, > 0
     double damping_ratio = 0.2;  // eta_c as a fraction of critical damping 2 sqrt(m K), [0, 1]
     // Mirror images behind walls carry -v in the viscous terms (artificial viscosity and
     // the velocity gradient) instead of the reflected v: a no-slip wall (Adami et al. 2012,

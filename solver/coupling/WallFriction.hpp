@@ -6,20 +6,34 @@
 // applied to the penalty alone gave the Yohutagawa slurry an effective basal friction of
 // about 0.08 for mu = 0.25 (probes' terrain force, L0 2 m). Capped at the force that
 // stops the slip within one step (m |v_t| / dt) so it never reverses it.
+//
+// mu may weaken with the slip speed v (Lucas, Mangeney & Ampuero 2014, "Frictional
+// velocity-weakening in landslides on Earth and on other planetary bodies", Nat. Commun.
+// 5:3417, their eq. for mu(U)): mu(v) = mu_w + (mu_s - mu_w) / (1 + v / U_w). A fast flow
+// then slides on mu_w, and what slows down (at a dam, on a flatter fan) is held by mu_s:
+// the resistance grows as the flow slows, which a constant mu cannot give. U_w = inf
+// keeps mu = mu_s at every speed.
+#include "solver/core/SolverConfig.hpp"
 #include "solver/core/Vec3.hpp"
 
 #include <algorithm>
 
 namespace sabo::solver::wall_friction {
 
+// The coefficient at slip speed v >= 0 (m/s).
+inline double coefficient(const ContactParams& c, double v) {
+    return c.friction_weakened + (c.friction - c.friction_weakened) / (1.0 + v / c.friction_weakening_speed);
+}
+
 // vRel: particle velocity relative to the wall; n: the wall's unit normal towards the
 // particle; normalPush: the wall force on the particle along n (N, <= 0 gives nothing).
-inline Vec3 coulomb(const Vec3& vRel, const Vec3& n, double normalPush, double m, double dt, double mu) {
-    if (mu <= 0.0 || normalPush <= 0.0) return Vec3::Zero();
+inline Vec3 coulomb(const Vec3& vRel, const Vec3& n, double normalPush, double m, double dt,
+                    const ContactParams& c) {
+    if (c.friction <= 0.0 || normalPush <= 0.0) return Vec3::Zero();
     const Vec3 vt = vRel - vRel.dot(n) * n;
     const double vtn = vt.norm();
     if (vtn == 0.0) return Vec3::Zero();
-    return -std::min(mu * normalPush, m * vtn / dt) * (vt / vtn);
+    return -std::min(coefficient(c, vtn) * normalPush, m * vtn / dt) * (vt / vtn);
 }
 
 }  // namespace sabo::solver::wall_friction
