@@ -113,6 +113,9 @@ json runJson(const RunAnalysis& a, const AnalysisSettings& s, const Observations
                       {"grains_left_sediment_solid_m3", orNull(e.grainsLeftSolid)},
                       {"grains_left_sediment", e.grainsLeft},
                       {"grains_left_sediment_probes", orNull(e.grainsLeftProbe)},
+                      {"grains_moved", e.grainsMoved},
+                      {"grains_moved_solid_m3", orNull(e.grainsMovedSolid)},
+                      {"grains_moved_median_displacement_m", orNull(e.movedMedianDisplacement)},
                       {"grains_seeded", e.grainsSeeded},
                       {"zones_without_bed_slope", e.zonesWithoutSlope}};
     if (a.front)

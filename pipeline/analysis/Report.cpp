@@ -124,12 +124,18 @@ void takahashi(std::ostream& o, const RunAnalysis& a, const AnalysisSettings& s)
       << fmt::format("| Takahashi on the simulated deposits | {} |\n", f0(e.simulated.entrainedSolidVolume))
       << fmt::format("| Takahashi on the field deposits | {} |\n", e.field ? f0(e.field->entrainedSolidVolume) : "–")
       << fmt::format("| field observation | {} |\n", opt0(e.observed))
-      << fmt::format("| grains that left the sediment zone in the simulation | {} |\n\n",
+      << fmt::format("| grains that left the sediment zone in the simulation | {} |\n",
                      e.grainsLeftSolid ? fmt::format("{} ({} of {} grains{})", f0(*e.grainsLeftSolid), e.grainsLeft,
                                                      e.grainsSeeded,
                                                      e.grainsLeftProbe ? fmt::format("; probes.csv: {}", f0(*e.grainsLeftProbe))
                                                                        : std::string())
-                                       : fmt::format("– (the {} grains were not simulated in this run)", e.grainsSeeded));
+                                       : fmt::format("– (the {} grains were not simulated in this run)", e.grainsSeeded))
+      << fmt::format("| grains the flow moved (displaced more than their diameter, or outflow) | {} |\n\n",
+                     e.grainsMovedSolid
+                         ? fmt::format("{} ({} of {} grains; median displacement {} m)", f0(*e.grainsMovedSolid),
+                                       e.grainsMoved, e.grainsSeeded,
+                                       e.movedMedianDisplacement ? f0(*e.movedMedianDisplacement) : "–")
+                         : std::string("–"));
 }
 
 void front(std::ostream& o, const RunAnalysis& a, const AnalysisSettings& s, const Figures& fig) {

@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <limits>
 #include <map>
 
 namespace sabo::analysis {
@@ -104,6 +105,32 @@ void readSimulateMaxima(const SimulateRun& run, const Heightfield& dem, double m
     // simulate's speed and pressure are those of the fastest particle in a cell (HazardMaxima.hpp).
 }
 
+// Grains displaced by more than their diameter (or gone as outflow); fills e's count and
+// median, returns their solid volume. endIndex: id -> index in `end`.
+double movedGrains(const Frame& seeded, const Frame& end, const std::map<std::int64_t, std::size_t>& endIndex,
+                   EntrainmentComparison& e) {
+    double solid = 0;
+    std::vector<double> displacement;
+    for (std::size_t k = 0; k < seeded.size(); ++k) {
+        const auto it = endIndex.find(seeded.id[k]);
+        double d = std::numeric_limits<double>::infinity();  // outflow
+        if (it != endIndex.end()) {
+            const std::size_t j = it->second;
+            d = std::hypot(end.plan[j].x - seeded.plan[k].x, end.plan[j].y - seeded.plan[k].y, end.z[j] - seeded.z[k]);
+        }
+        if (d <= 2 * seeded.radius[k]) continue;
+        ++e.grainsMoved;
+        solid += seeded.volume[k];
+        if (std::isfinite(d)) displacement.push_back(d);
+    }
+    if (!displacement.empty()) {
+        const auto mid = displacement.begin() + displacement.size() / 2;
+        std::nth_element(displacement.begin(), mid, displacement.end());
+        e.movedMedianDisplacement = *mid;  // upper median for an even count
+    }
+    return solid;
+}
+
 }  // namespace
 
 RunAnalysis analyseRun(const TerrainData& terrain, const SimulateRun& run, const AnalysisSettings& s,
@@ -190,6 +217,7 @@ RunAnalysis analyseRun(const TerrainData& terrain, const SimulateRun& run, const
             }
         }
         a.entrainment.grainsLeftSolid = solid;
+        a.entrainment.grainsMovedSolid = movedGrains(seeded, grainsEnd, endIndex, a.entrainment);
     }
 
     if (run.probes.has("grains_left_sediment") && run.probes.rows() > 0)

@@ -95,6 +95,12 @@ struct EntrainmentComparison {
     std::optional<double> grainsLeftSolid;     // m3, solid volume of grains that left the sediment zones
     std::size_t grainsLeft = 0, grainsSeeded = 0;
     std::optional<double> grainsLeftProbe;     // last value of probes.csv's grains_left_sediment, when present
+    // Grains the flow moved: displaced by more than their own diameter by the end, or
+    // removed as outflow. A grain can be carried far and still end in its (long) sediment
+    // zone, so "left the zone" alone undercounts what the flow entrained.
+    std::size_t grainsMoved = 0;
+    std::optional<double> grainsMovedSolid;         // m3
+    std::optional<double> movedMedianDisplacement;  // m, over the moved grains still in the run
     std::vector<std::string> zonesWithoutSlope;
 };
 

@@ -14,6 +14,7 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <iostream>
@@ -288,6 +289,18 @@ TEST_CASE("analyse reports the known deposit, mass balance, erosion, front and f
     CHECK(tk["observed_entrained_m3"].get<double>() == 100.0);
     CHECK(tk["grains_left_sediment"] == 800);
     CHECK(tk["grains_left_sediment_solid_m3"].get<double>() == Approx(800 * kGrainVolume).epsilon(1e-9));
+    // Moved grains, brute force from the two beds: the 800 relaid ones, none of the rest.
+    std::vector<double> moved;
+    const auto before = bed(false), after = bed(true);
+    for (std::size_t k = 0; k < before.size(); ++k) {
+        const double d = std::hypot(after[k][0] - before[k][0], after[k][1] - before[k][1], after[k][2] - before[k][2]);
+        if (d > 2 * kR) moved.push_back(d);
+    }
+    std::sort(moved.begin(), moved.end());
+    CHECK(moved.size() == 800);
+    CHECK(tk["grains_moved"] == 800);
+    CHECK(tk["grains_moved_solid_m3"].get<double>() == Approx(800 * kGrainVolume).epsilon(1e-9));
+    CHECK(tk["grains_moved_median_displacement_m"].get<double>() == Approx(moved[moved.size() / 2]).epsilon(1e-9));
 
     // Front from probes: s = 150 + 10 t + 5 t^2; last sample one-sided (190 - 176.25) / 0.5.
     const auto& fr = s["front"];
