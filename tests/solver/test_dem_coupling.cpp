@@ -159,6 +159,34 @@ TEST_CASE("a grain at rest feels buoyancy rho_f V g at mid-depth and on the tank
     }
 }
 
+// The Yohutagawa proportions at L0 2 m (grains of d ~ L0, h_c = 1.6 L0, slurry 3 L0 deep): a
+// grain on the bed sees a kernel cut by the bed below and the free surface above. The linear
+// fit stays exact; the Shepard difference, which the Yohutagawa case uses because the fit threw
+// its grains at the first contact (README "Terrain runs"), gives a third of the buoyancy:
+// measured here, so the case's limitation is stated by a test (data/yohutagawa/sensitivity).
+TEST_CASE("a grain on the bed of a layer three particles deep: the linear fit's buoyancy is rho_f V g, the "
+          "Shepard difference's a third of it",
+          "[dem][V4]") {
+    const double L0 = 0.002, d = 1.05 * L0, h = 1.6 * L0, H = 3 * L0, rf = 1650.0;
+    const Particles P = hydrostaticLattice(Vec3(0, 0, 0), Vec3(0.04, 0.04, H), L0, rf, H);
+    Grains G;
+    G.add(Vec3(0.0201, 0.0199, 0.5 * d), Vec3::Zero(), 0.5 * d, 2500.0, 0);
+    const double expected = rf * grainVolume(d) * g;
+    double plain = 0, fit = 0;
+    for (auto scheme : {PressureGradient::ShepardDifference, PressureGradient::LinearFit}) {
+        Sampler s(h);
+        s.sampling.pressure_gradient = scheme;
+        s.run(P, G, 1e-3);
+        (scheme == PressureGradient::ShepardDifference ? plain : fit) = s.force[0].z();
+        CHECK(s.force[0].head<2>().norm() < 0.01 * expected);
+    }
+    std::cout << "V4 buoyancy on the bed of a 3 L0 layer: linear fit " << fit << " N (error "
+              << 100 * (fit / expected - 1) << " %), Shepard difference " << plain << " N (error "
+              << 100 * (plain / expected - 1) << " %) vs rho_f V g " << expected << " N\n";
+    CHECK(std::abs(fit / expected - 1) < 1e-6);
+    CHECK(plain / expected == Approx(1.0 / 3.0).margin(0.05));
+}
+
 TEST_CASE("porosity of a simple cubic packing is 1 - pi/6", "[dem][V4]") {
     const double s = 0.004, h = 1.2 * s;
     Grains G;
