@@ -17,11 +17,13 @@
 #include "solver/core/Vec3.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 namespace sabo::solver::wall_friction {
 
 // The coefficient at slip speed v >= 0 (m/s).
 inline double coefficient(const ContactParams& c, double v) {
+    if (!std::isfinite(c.friction_weakening_speed)) return c.friction;  // constant mu, whatever mu_w says
     return c.friction_weakened + (c.friction - c.friction_weakened) / (1.0 + v / c.friction_weakening_speed);
 }
 
