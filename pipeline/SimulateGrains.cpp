@@ -110,9 +110,13 @@ std::vector<ParamSpec> grainParameters() {
         {.key = "coupling.porosity_min", .type = T::Number, .defaultValue = cp.sampling.porosity_min, .min = 0,
          .max = 1, .minExclusive = true, .doc = "Lower clip of the porosity at a grain, (0, 1)."},
         {.key = "coupling.pressure_gradient", .type = T::Choice, .defaultValue = std::string("linear_fit"),
-         .choices = {"linear_fit", "shepard_difference"},
-         .doc = "Pressure gradient at a grain: kernel-weighted linear fit (exact for hydrostatics next to a wall) or "
-                "PHYSICS.md 4's Shepard difference form."},
+         .choices = {"linear_fit", "shepard_difference", "gated_fit"},
+         .doc = "Pressure gradient at a grain: kernel-weighted linear fit (exact for hydrostatics next to a wall), "
+                "PHYSICS.md 4's Shepard difference form (misses buoyancy where the kernel is cut: -30 % on a tank "
+                "bottom, -67 % on the bed of a layer 3 L0 deep), or the gated fit: the fit where the fluid spans the "
+                "grain's kernel (position covariance's least eigenvalue >= 0.25 x its largest, Shepard sum >= 0.5), "
+                "the Shepard difference elsewhere (thin sheets and fronts of a few particles, where the fit is "
+                "unstable)."},
     };
 }
 
@@ -250,9 +254,11 @@ GrainCase readGrainCase(const CaseFile& cf, int dim, const Vec3& gravity) {
     c.forces.sphericity = cf.number("coupling.sphericity");
     c.smoothing_length = cf.optionalNumber("coupling.smoothing_length").value_or(0.0);
     c.sampling.porosity_min = cf.number("coupling.porosity_min");
-    c.sampling.pressure_gradient = cf.string("coupling.pressure_gradient") == "linear_fit"
-                                       ? solver::coupling::PressureGradient::LinearFit
-                                       : solver::coupling::PressureGradient::ShepardDifference;
+    using solver::coupling::PressureGradient;
+    const std::string gradient = cf.string("coupling.pressure_gradient");
+    c.sampling.pressure_gradient = gradient == "linear_fit"   ? PressureGradient::LinearFit
+                                   : gradient == "gated_fit" ? PressureGradient::GatedFit
+                                                             : PressureGradient::ShepardDifference;
     c.validate(cf.file().string() + ": coupling");
     return gc;
 }

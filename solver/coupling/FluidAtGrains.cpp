@@ -74,6 +74,28 @@ void sampleFluidAtGrains(const Particles& fluid, const KernelPairs& pairs, const
             // Too few fluid neighbours to fit a plane: fall back to the plain form.
         }
         const double pk = out.pressure[k];
+        if (params.pressure_gradient == PressureGradient::GatedFit && s >= kFitShepard) {
+            Vec3 mean = Vec3::Zero(), pd = Vec3::Zero();
+            Eigen::Matrix3d dd = Eigen::Matrix3d::Zero();
+            for (std::uint32_t i = 0; i < near.count; ++i) {
+                const std::uint32_t a = near.j[i];
+                const double w = volume[a] * near.W[i] / s;
+                const Vec3 d = fluid.x[a] - xk;
+                mean += w * d;
+                pd += w * fluid.p[a] * d;
+                dd += w * (d * d.transpose());
+            }
+            Eigen::Matrix3d C = dd - mean * mean.transpose();
+            if (kernel.dim() == 2) C(1, 1) = std::max(C(0, 0), C(2, 2));  // plane runs: no y spread
+            const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(C);
+            const double least = eig.eigenvalues().minCoeff(), largest = eig.eigenvalues().maxCoeff();
+            if (largest > 0.0 && least >= kFitSpan * largest) {
+                const Eigen::Vector3d r = pd - pk * mean;
+                out.gradP[k] = eig.eigenvectors() * eig.eigenvalues().cwiseInverse().asDiagonal() *
+                               (eig.eigenvectors().transpose() * r);
+                return;
+            }
+        }
         Vec3 g = Vec3::Zero();
         for (std::uint32_t i = 0; i < near.count; ++i) {
             const std::uint32_t a = near.j[i];

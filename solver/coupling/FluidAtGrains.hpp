@@ -9,7 +9,9 @@
 //                      least-squares linear fit of p around x_k (moving least squares, first
 //                      order), exact for any linear pressure field even where the kernel is cut
 //                      by a wall or the free surface -- a grain resting on the bottom of a
-//                      tank sees half a kernel, and the plain form then misses its buoyancy.
+//                      tank sees half a kernel, and the plain form then misses its buoyancy;
+//                      or the gated fit (GatedFit below): the fit where the neighbours span
+//                      the kernel, the plain form where they do not.
 // Gather-style over grains (each grain writes its own entries), deterministic. The SPH
 // neighbours (and the grains of the porosity sum) come from KernelPairs lists, found once per
 // step with their kernel values.
@@ -24,7 +26,15 @@
 
 namespace sabo::solver::coupling {
 
-enum class PressureGradient { ShepardDifference, LinearFit };
+enum class PressureGradient { ShepardDifference, LinearFit, GatedFit };
+
+// GatedFit: the linear fit's gradient (C^-1 r, C the kernel-weighted covariance of the
+// neighbours' positions about their mean, r that of p with position) where the neighbours
+// span the kernel -- C's least eigenvalue at least kFitSpan times its largest and the
+// Shepard sum at least kFitShepard -- and the Shepard difference elsewhere (a thin sheet, a
+// front of a few particles), where the plain fit threw the Yohutagawa grains.
+inline constexpr double kFitSpan = 0.25;
+inline constexpr double kFitShepard = 0.5;
 
 struct FluidAtGrains {
     std::vector<double> shepard;   // S_k (0: no fluid nearby)

@@ -140,14 +140,17 @@ TEST_CASE("a grain at rest feels buoyancy rho_f V g at mid-depth and on the tank
     G.add(Vec3(0.0151, 0.0149, 0.5 * H), Vec3::Zero(), 0.5 * d, 2650.0, 0);  // mid-depth
     G.add(Vec3(0.0049, 0.0151, 0.5 * d), Vec3::Zero(), 0.5 * d, 2650.0, 0);  // resting on the bottom z = 0
     const double expected = rf * grainVolume(d) * g;
-    for (auto scheme : {PressureGradient::LinearFit, PressureGradient::ShepardDifference}) {
+    for (auto scheme : {PressureGradient::LinearFit, PressureGradient::ShepardDifference, PressureGradient::GatedFit}) {
         Sampler s(h);
         s.sampling.pressure_gradient = scheme;
         s.run(P, G, 1e-3);
-        const bool fit = scheme == PressureGradient::LinearFit;
+        const bool fit = scheme != PressureGradient::ShepardDifference;  // the gate lets the fit act here
+        const char* name = scheme == PressureGradient::LinearFit          ? "linear fit"
+                           : scheme == PressureGradient::ShepardDifference ? "Shepard difference"
+                                                                           : "gated fit";
         for (int k = 0; k < 2; ++k) {
             const double fz = s.force[k].z(), err = fz / expected - 1.0;
-            std::cout << "V4 buoyancy (" << (fit ? "linear fit" : "Shepard difference") << ", "
+            std::cout << "V4 buoyancy (" << name << ", "
                       << (k == 0 ? "mid-depth" : "on the bottom") << "): " << fz << " N vs rho_f V g " << expected
                       << " (error " << 100 * err << " %), lateral " << s.force[k].head<2>().norm() << " N\n";
             if (fit) {
@@ -172,18 +175,21 @@ TEST_CASE("a grain on the bed of a layer three particles deep: the linear fit's 
     Grains G;
     G.add(Vec3(0.0201, 0.0199, 0.5 * d), Vec3::Zero(), 0.5 * d, 2500.0, 0);
     const double expected = rf * grainVolume(d) * g;
-    double plain = 0, fit = 0;
-    for (auto scheme : {PressureGradient::ShepardDifference, PressureGradient::LinearFit}) {
+    double plain = 0, fit = 0, gated = 0;
+    for (auto scheme : {PressureGradient::ShepardDifference, PressureGradient::LinearFit, PressureGradient::GatedFit}) {
         Sampler s(h);
         s.sampling.pressure_gradient = scheme;
         s.run(P, G, 1e-3);
-        (scheme == PressureGradient::ShepardDifference ? plain : fit) = s.force[0].z();
+        (scheme == PressureGradient::ShepardDifference ? plain : scheme == PressureGradient::LinearFit ? fit : gated) =
+            s.force[0].z();
         CHECK(s.force[0].head<2>().norm() < 0.01 * expected);
     }
     std::cout << "V4 buoyancy on the bed of a 3 L0 layer: linear fit " << fit << " N (error "
-              << 100 * (fit / expected - 1) << " %), Shepard difference " << plain << " N (error "
+              << 100 * (fit / expected - 1) << " %), gated fit " << gated << " N (error "
+              << 100 * (gated / expected - 1) << " %), Shepard difference " << plain << " N (error "
               << 100 * (plain / expected - 1) << " %) vs rho_f V g " << expected << " N\n";
     CHECK(std::abs(fit / expected - 1) < 1e-6);
+    CHECK(std::abs(gated / expected - 1) < 1e-6);  // the layer spans the kernel enough for the gate
     CHECK(plain / expected == Approx(1.0 / 3.0).margin(0.05));
 }
 
