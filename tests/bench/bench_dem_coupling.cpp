@@ -3,7 +3,8 @@
 // Times one coupled step of each unit -- neighbour grids, fluid sampling at the grains
 // (porosity, velocity, pressure gradient), drag + buoyancy, reaction on the fluid -- and a
 // DEM advance with the sub-steps that one SPH step of dt_sph = 1e-4 s needs.
-//   bench_dem_coupling [sph=100000] [grains=10000] [steps=20] [hc=1.25]
+//   bench_dem_coupling [sph=100000] [grains=10000] [steps=20] [hc=1.25] [gradient=linear_fit]
+// gradient: linear_fit, shepard_difference or gated_fit (coupling.pressure_gradient).
 // hc: the coupling smoothing length h_c in units of L0. 1.25 (= the SPH h here) gives ~60
 // fluid particles per grain; 2.06 is the Yohutagawa main resolution's ratio (h_c = 1.5 d =
 // 1.65 m at L0 0.8 m), ~300 per grain.
@@ -13,6 +14,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <omp.h>
+#include <string>
 
 #include "solver/coupling/GrainFluidForces.hpp"
 #include "solver/dem/DemStepper.hpp"
@@ -28,6 +30,11 @@ int main(int argc, char** argv) {
     const int nGrains = argc > 2 ? std::atoi(argv[2]) : 10000;
     const int steps = argc > 3 ? std::atoi(argv[3]) : 20;
     const double hcOverL0 = argc > 4 ? std::atof(argv[4]) : 1.25;
+    const std::string gradient = argc > 5 ? argv[5] : "linear_fit";
+    coupling::SamplingParams sampling;
+    sampling.pressure_gradient = gradient == "shepard_difference" ? coupling::PressureGradient::ShepardDifference
+                                 : gradient == "gated_fit"        ? coupling::PressureGradient::GatedFit
+                                                                  : coupling::PressureGradient::LinearFit;
     // Box L x L x H of fluid, L0 = 2 mm; grains d = 2.7 mm (V6) in its lower part.
     const double L0 = 0.002, h = 1.25 * L0, rho = 1000.0, r = 0.00135;
     const int side = int(std::cbrt(nSph / 2.0));  // lattice side x side x 2 side
@@ -70,7 +77,7 @@ int main(int argc, char** argv) {
         grainPairs.build(G.x, grainGrid, G.x, kernel, false);
         tPairs += since(t);
         t = Clock::now();
-        coupling::sampleFluidAtGrains(P, pairs, G, grainPairs, kernel, {1e-3}, {}, at);
+        coupling::sampleFluidAtGrains(P, pairs, G, grainPairs, kernel, {1e-3}, sampling, at);
         tSample += since(t);
         t = Clock::now();
         coupling::grainFluidForces(G, at, {}, force);
