@@ -159,14 +159,7 @@ void RigidSurface::buildPseudoNormals() {
     const Bound* bound = bound_.data();
     const double px = p.x(), py = p.y(), pz = p.z();
 #pragma omp simd
-    for (int k = 0; k < n; ++k) {
-        const Bound& b = bound[t[k]];
-        const double h = b.normal.x() * px + b.normal.y() * py + b.normal.z() * pz - b.offset;
-        const double qx = px - b.centre.x(), qy = py - b.centre.y(), qz = pz - b.centre.z();
-        const double inPlane = std::sqrt(std::max(qx * qx + qy * qy + qz * qz - h * h, 0.0));
-        const double beyond = std::max(inPlane - double(b.reach), 0.0);
-        out[k] = h * h + beyond * beyond;
-    }
+    for (int k = 0; k < n; ++k) out[k] = lowerBound2(bound[t[k]], px, py, pz);
 }
 
 std::uint32_t RigidSurface::candidatesNear(const Vec3& p, double radius, double skin, std::uint32_t* out,

@@ -120,17 +120,10 @@ private:
     // radius `reach` about its centroid in its plane, which holds the triangle. Tighter than
     // the plane or the bounding sphere alone: on a terrain it tells the triangle under p
     // from its coplanar neighbours.
-    double lowerBound2(const Vec3& p, int t) const {
-        const Bound& b = bound_[t];
-        const double h = b.normal.dot(p) - b.offset;
-        const Vec3 q = p - b.centre;
-        const double inPlane = std::sqrt(std::max(q.squaredNorm() - h * h, 0.0));
-        const double beyond = std::max(inPlane - double(b.reach), 0.0);
-        return h * h + beyond * beyond;
-    }
+    double lowerBound2(const Vec3& p, int t) const;
     // lowerBound2 of the n triangles t[0 .. n) to out, 8 at a time (where the query spent
-    // three quarters of its time, one triangle at a time). Its rounding may differ from
-    // lowerBound2's in the last bit: the margins of reach2 cover that.
+    // three quarters of its time, one triangle at a time). Vectorised, its rounding may differ
+    // from the scalar call's in the last bit: the margins of reach2 cover that.
     void lowerBounds2(const Vec3& p, const std::uint32_t* t, int n, double* out) const;
     // The squared reach that keeps round-off from skipping a triangle at distance d.
     static double reach2(double d) {
@@ -149,6 +142,14 @@ private:
         std::int32_t part;
     };
     std::vector<Bound> bound_;
+    // lowerBound2 from the triangle's bound, in scalars so that lowerBounds2's loop vectorises.
+    static double lowerBound2(const Bound& b, double px, double py, double pz) {
+        const double h = b.normal.x() * px + b.normal.y() * py + b.normal.z() * pz - b.offset;
+        const double qx = px - b.centre.x(), qy = py - b.centre.y(), qz = pz - b.centre.z();
+        const double inPlane = std::sqrt(std::max(qx * qx + qy * qy + qz * qz - h * h, 0.0));
+        const double beyond = std::max(inPlane - double(b.reach), 0.0);
+        return h * h + beyond * beyond;
+    }
     struct Corners {  // the vertices, copied: the exact query reads them without two indirections
         Vec3 a, b, c;
     };
@@ -163,5 +164,9 @@ private:
     int nx_ = 1, ny_ = 1, nz_ = 1;
     std::vector<std::uint32_t> binStart_, binTris_;
 };
+
+inline double RigidSurface::lowerBound2(const Vec3& p, int t) const {
+    return lowerBound2(bound_[t], p.x(), p.y(), p.z());
+}
 
 }  // namespace sabo::solver
