@@ -254,11 +254,8 @@ GrainCase readGrainCase(const CaseFile& cf, int dim, const Vec3& gravity) {
     c.forces.sphericity = cf.number("coupling.sphericity");
     c.smoothing_length = cf.optionalNumber("coupling.smoothing_length").value_or(0.0);
     c.sampling.porosity_min = cf.number("coupling.porosity_min");
-    using solver::coupling::PressureGradient;
-    const std::string gradient = cf.string("coupling.pressure_gradient");
-    c.sampling.pressure_gradient = gradient == "linear_fit"   ? PressureGradient::LinearFit
-                                   : gradient == "gated_fit" ? PressureGradient::GatedFit
-                                                             : PressureGradient::ShepardDifference;
+    // The schema's choices are exactly the names pressureGradientNamed knows.
+    c.sampling.pressure_gradient = solver::coupling::pressureGradientNamed(cf.string("coupling.pressure_gradient")).value();
     c.validate(cf.file().string() + ": coupling");
     return gc;
 }

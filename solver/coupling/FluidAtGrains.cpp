@@ -16,6 +16,13 @@ namespace sabo::solver::coupling {
 // tuning for Zen (-mtune) splits the chain into a multiply and an add instead, which changed
 // the last bit of ~30% of the porosities. Explicit, the results stay those of before.
 
+std::optional<PressureGradient> pressureGradientNamed(std::string_view name) {
+    if (name == "shepard_difference") return PressureGradient::ShepardDifference;
+    if (name == "linear_fit") return PressureGradient::LinearFit;
+    if (name == "gated_fit") return PressureGradient::GatedFit;
+    return std::nullopt;
+}
+
 void sampleFluidAtGrains(const Particles& fluid, const KernelPairs& pairs, const dem::Grains& grains,
                          const KernelPairs& grainPairs, const Kernel& kernel, const std::vector<double>& muOfMaterial,
                          const SamplingParams& params, FluidAtGrains& out, const std::vector<double>* fluidRho) {

@@ -15,6 +15,8 @@
 // Gather-style over grains (each grain writes its own entries), deterministic. The SPH
 // neighbours (and the grains of the porosity sum) come from KernelPairs lists, found once per
 // step with their kernel values.
+#include <optional>
+#include <string_view>
 #include <vector>
 
 #include "solver/coupling/KernelPairs.hpp"
@@ -28,11 +30,18 @@ namespace sabo::solver::coupling {
 
 enum class PressureGradient { ShepardDifference, LinearFit, GatedFit };
 
+// The scheme of a case-file name (coupling.pressure_gradient: "shepard_difference",
+// "linear_fit", "gated_fit"); nullopt for any other.
+std::optional<PressureGradient> pressureGradientNamed(std::string_view name);
+
 // GatedFit: the linear fit's gradient (C^-1 r, C the kernel-weighted covariance of the
 // neighbours' positions about their mean, r that of p with position) where the neighbours
 // span the kernel -- C's least eigenvalue at least kFitSpan times its largest and the
 // Shepard sum at least kFitShepard -- and the Shepard difference elsewhere (a thin sheet, a
-// front of a few particles), where the plain fit threw the Yohutagawa grains.
+// front of a few particles), where the plain fit threw the Yohutagawa grains. The same fit
+// as LinearFit's 4 x 4 solve (its Schur complement), computed from the 3 x 3 moments: in
+// bench_dem_coupling that took 18-20 ms of sampling against 32 ms for the gate on the 4 x 4
+// moments plus their LU solve (5,000 grains, 1 thread).
 inline constexpr double kFitSpan = 0.25;
 inline constexpr double kFitShepard = 0.5;
 

@@ -14,7 +14,6 @@
 #include <cstdio>
 #include <cstdlib>
 #include <omp.h>
-#include <string>
 
 #include "solver/coupling/GrainFluidForces.hpp"
 #include "solver/dem/DemStepper.hpp"
@@ -30,11 +29,14 @@ int main(int argc, char** argv) {
     const int nGrains = argc > 2 ? std::atoi(argv[2]) : 10000;
     const int steps = argc > 3 ? std::atoi(argv[3]) : 20;
     const double hcOverL0 = argc > 4 ? std::atof(argv[4]) : 1.25;
-    const std::string gradient = argc > 5 ? argv[5] : "linear_fit";
+    const char* gradient = argc > 5 ? argv[5] : "linear_fit";
     coupling::SamplingParams sampling;
-    sampling.pressure_gradient = gradient == "shepard_difference" ? coupling::PressureGradient::ShepardDifference
-                                 : gradient == "gated_fit"        ? coupling::PressureGradient::GatedFit
-                                                                  : coupling::PressureGradient::LinearFit;
+    if (const auto g = coupling::pressureGradientNamed(gradient)) sampling.pressure_gradient = *g;
+    else {
+        std::fprintf(stderr, "bench_dem_coupling: gradient '%s': expected linear_fit, shepard_difference or gated_fit\n",
+                     gradient);
+        return 2;
+    }
     // Box L x L x H of fluid, L0 = 2 mm; grains d = 2.7 mm (V6) in its lower part.
     const double L0 = 0.002, h = 1.25 * L0, rho = 1000.0, r = 0.00135;
     const int side = int(std::cbrt(nSph / 2.0));  // lattice side x side x 2 side
