@@ -1,5 +1,5 @@
 # sabo: debris-flow pipeline from raw elevation points to an engineering report.
-# One library target per module (sabo::terrain, sabo::mesh, sabo::solver,
+# One library target per module (sabo::core, sabo::mesh, sabo::solver,
 # sabo::pipeline), the `pipeline` executable, Catch2 tests registered with CTest.
 cmake_minimum_required(VERSION 3.25)
 project(sabo VERSION 0.1.0 LANGUAGES C CXX)
@@ -47,6 +47,7 @@ if(SABO_NATIVE)
   add_compile_options(-march=native)
 endif()
 
+add_subdirectory(core)
 add_subdirectory(terrain)
 add_subdirectory(mesh)
 add_subdirectory(solver)

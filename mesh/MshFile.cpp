@@ -2,7 +2,7 @@
 #include "mesh/Gmsh.hpp"
 #include "mesh/GmshMeshData.hpp"
 #include "mesh/SurfaceMesh.hpp"
-#include "terrain/Error.hpp"
+#include "core/Error.hpp"
 
 #include <gmsh.h>
 

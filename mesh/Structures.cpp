@@ -4,7 +4,7 @@
 #include "mesh/Gmsh.hpp"
 #include "mesh/GmshMeshData.hpp"
 #include "mesh/Orientation.hpp"
-#include "terrain/Error.hpp"
+#include "core/Error.hpp"
 
 #include <gmsh.h>
 

@@ -4,7 +4,7 @@
 #include "mesh/GmshMeshData.hpp"
 #include "mesh/PolylineDistance.hpp"
 #include "mesh/ValidOutline.hpp"
-#include "terrain/Error.hpp"
+#include "core/Error.hpp"
 
 #include <gmsh.h>
 

@@ -10,7 +10,7 @@
 #include "pipeline/OutputDir.hpp"
 #include "pipeline/analysis/AnalyseOutputs.hpp"
 #include "pipeline/analysis/RunAnalysis.hpp"
-#include "terrain/Error.hpp"
+#include "core/Error.hpp"
 #include "terrain/Raster.hpp"
 
 #include <fmt/format.h>

@@ -3,7 +3,7 @@
 #include "mesh/SurfaceMesh.hpp"
 #include "pipeline/OutputDir.hpp"
 #include "pipeline/SimulateSetup.hpp"
-#include "terrain/Error.hpp"
+#include "core/Error.hpp"
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>

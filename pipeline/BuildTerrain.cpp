@@ -10,7 +10,7 @@
 #include "pipeline/Stopwatch.hpp"
 #include "terrain/Contours.hpp"
 #include "terrain/Derivatives.hpp"
-#include "terrain/Error.hpp"
+#include "core/Error.hpp"
 #include "terrain/Interpolate.hpp"
 #include "terrain/PointCloud.hpp"
 #include "terrain/Raster.hpp"

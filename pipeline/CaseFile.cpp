@@ -1,7 +1,7 @@
 #include "pipeline/CaseFile.hpp"
 
 #include "terrain/Crs.hpp"
-#include "terrain/Error.hpp"
+#include "core/Error.hpp"
 
 #include <fmt/format.h>
 #include <toml++/toml.h>

@@ -1,6 +1,6 @@
 #include "pipeline/OutputDir.hpp"
 
-#include "terrain/Error.hpp"
+#include "core/Error.hpp"
 
 #include <fmt/format.h>
 

@@ -34,7 +34,7 @@
 #include "solver/io/Probes.hpp"
 #include "solver/io/Snapshot.hpp"
 #include "solver/io/Walls.hpp"
-#include "terrain/Error.hpp"
+#include "core/Error.hpp"
 
 namespace sabo {
 

@@ -6,7 +6,7 @@
 #include <fmt/format.h>
 
 #include "mesh/SurfaceMesh.hpp"
-#include "terrain/Error.hpp"
+#include "core/Error.hpp"
 
 namespace sabo {
 

@@ -6,7 +6,7 @@
 
 #include <fmt/format.h>
 
-#include "terrain/Error.hpp"
+#include "core/Error.hpp"
 
 namespace sabo {
 

@@ -13,7 +13,7 @@
 #include "solver/core/ParticleFill.hpp"
 #include "solver/fem/RigidSurface.hpp"
 #include "solver/sph/Murnaghan.hpp"
-#include "terrain/Error.hpp"
+#include "core/Error.hpp"
 
 namespace sabo {
 

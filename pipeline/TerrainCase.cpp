@@ -2,7 +2,7 @@
 
 #include "pipeline/SimulateGeometry.hpp"
 #include "solver/fem/RigidSurface.hpp"
-#include "terrain/Error.hpp"
+#include "core/Error.hpp"
 #include "terrain/Raster.hpp"
 
 #include <fmt/format.h>

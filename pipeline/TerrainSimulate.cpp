@@ -11,7 +11,7 @@
 #include "pipeline/TerrainCase.hpp"
 #include "solver/io/Hdf5.hpp"
 #include "solver/sph/Murnaghan.hpp"
-#include "terrain/Error.hpp"
+#include "core/Error.hpp"
 
 namespace sabo {
 

@@ -15,7 +15,7 @@
 #include "pipeline/CaseSchema.hpp"
 #include "pipeline/Simulate.hpp"
 #include "pipeline/TerrainSimulate.hpp"
-#include "terrain/Error.hpp"
+#include "core/Error.hpp"
 
 #include <CLI/CLI.hpp>
 #include <omp.h>

@@ -1,2 +1,2 @@
 include(SaboModule)
-sabo_module(NAME solver DEPS Eigen3::Eigen hdf5::hdf5 OpenMP::OpenMP_CXX spdlog::spdlog fmt::fmt)
+sabo_module(NAME solver DEPS sabo::core Eigen3::Eigen hdf5::hdf5 OpenMP::OpenMP_CXX spdlog::spdlog fmt::fmt)

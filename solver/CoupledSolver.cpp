@@ -6,7 +6,7 @@
 #include <omp.h>
 
 #include "solver/coupling/DragLaw.hpp"
-#include "terrain/Error.hpp"
+#include "core/Error.hpp"
 
 namespace sabo::solver {
 

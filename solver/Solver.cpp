@@ -20,7 +20,7 @@
 #include "solver/sph/Momentum.hpp"
 #include "solver/sph/Murnaghan.hpp"
 #include "solver/sph/VelocityGradient.hpp"
-#include "terrain/Error.hpp"
+#include "core/Error.hpp"
 
 namespace sabo::solver {
 

@@ -1,4 +1,4 @@
 include(SaboModule)
-sabo_module(NAME terrain DEPS GDAL::GDAL spdlog::spdlog fmt::fmt OpenMP::OpenMP_CXX)
+sabo_module(NAME terrain DEPS sabo::core GDAL::GDAL spdlog::spdlog fmt::fmt OpenMP::OpenMP_CXX)
 # CGAL stays inside terrain (Interpolate.cpp); exact predicates need GMP/MPFR.
 target_link_libraries(sabo_terrain PRIVATE CGAL::CGAL)

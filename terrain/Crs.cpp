@@ -1,6 +1,6 @@
 #include "terrain/Crs.hpp"
 
-#include "terrain/Error.hpp"
+#include "core/Error.hpp"
 #include "terrain/gdal/Gdal.hpp"
 
 #include <fmt/format.h>

@@ -1,6 +1,6 @@
 #include "terrain/Interpolate.hpp"
 
-#include "terrain/Error.hpp"
+#include "core/Error.hpp"
 
 #include <CGAL/Delaunay_triangulation_2.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>

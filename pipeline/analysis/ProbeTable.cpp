@@ -1,6 +1,6 @@
 #include "pipeline/analysis/ProbeTable.hpp"
 
-#include "terrain/Error.hpp"
+#include "core/Error.hpp"
 
 #include <fmt/format.h>
 

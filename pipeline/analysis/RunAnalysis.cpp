@@ -3,7 +3,7 @@
 #include "pipeline/HazardMaxima.hpp"
 #include "pipeline/analysis/Erosion.hpp"
 #include "pipeline/analysis/RunHistories.hpp"
-#include "terrain/Error.hpp"
+#include "core/Error.hpp"
 #include "terrain/Raster.hpp"
 
 #include <fmt/format.h>

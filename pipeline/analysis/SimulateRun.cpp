@@ -3,7 +3,7 @@
 #include "solver/io/GrainSnapshot.hpp"
 #include "solver/io/Hdf5.hpp"
 #include "solver/io/Snapshot.hpp"
-#include "terrain/Error.hpp"
+#include "core/Error.hpp"
 
 #include <fmt/format.h>
 

@@ -1,7 +1,7 @@
 #include "pipeline/seeding/SedimentBed.hpp"
 
 #include "pipeline/seeding/Columns.hpp"
-#include "terrain/Error.hpp"
+#include "core/Error.hpp"
 
 #include <fmt/format.h>
 

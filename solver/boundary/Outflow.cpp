@@ -5,7 +5,7 @@
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
-#include "terrain/Error.hpp"
+#include "core/Error.hpp"
 
 namespace sabo::solver {
 

@@ -2,7 +2,7 @@
 // Range checks that throw sabo::InputError "<where>: <key> must be <rule> (got <value>)".
 #include <string>
 
-#include "terrain/Error.hpp"
+#include "core/Error.hpp"
 
 namespace sabo::solver::detail {
 

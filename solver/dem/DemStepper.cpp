@@ -10,7 +10,7 @@
 #include "solver/core/SoftConstraintStep.hpp"
 #include "solver/dem/GrainContact.hpp"
 #include "solver/dem/GrainLoop.hpp"
-#include "terrain/Error.hpp"
+#include "core/Error.hpp"
 
 namespace sabo::solver::dem {
 

@@ -6,7 +6,7 @@
 #include <numeric>
 
 #include "solver/neighbors/CellGrid.hpp"
-#include "terrain/Error.hpp"
+#include "core/Error.hpp"
 
 namespace sabo::solver::dem {
 

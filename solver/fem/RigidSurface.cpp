@@ -6,7 +6,7 @@
 #include <limits>
 
 #include "solver/fem/ClosestPoint.hpp"
-#include "terrain/Error.hpp"
+#include "core/Error.hpp"
 
 namespace sabo::solver {
 

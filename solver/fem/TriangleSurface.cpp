@@ -2,7 +2,7 @@
 
 #include <fmt/format.h>
 
-#include "terrain/Error.hpp"
+#include "core/Error.hpp"
 
 namespace sabo::solver {
 

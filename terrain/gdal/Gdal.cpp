@@ -1,6 +1,6 @@
 #include "terrain/gdal/Gdal.hpp"
 
-#include "terrain/Error.hpp"
+#include "core/Error.hpp"
 
 #include <cpl_error.h>
 #include <fmt/format.h>

@@ -2,7 +2,7 @@
 // round trip of what build-terrain writes.
 #include "mesh/Structures.hpp"
 #include "mesh/SurfaceMesh.hpp"
-#include "terrain/Error.hpp"
+#include "core/Error.hpp"
 
 #include "SyntheticDem.hpp"
 #include "TestSupport.hpp"

@@ -3,7 +3,7 @@
 // real refinement along the flow path.
 #include "mesh/TerrainMesh.hpp"
 #include "mesh/ValidOutline.hpp"
-#include "terrain/Error.hpp"
+#include "core/Error.hpp"
 
 #include <catch2/catch.hpp>
 

@@ -8,7 +8,7 @@
 #include "pipeline/analysis/FrontTracker.hpp"
 #include "pipeline/analysis/ProbeTable.hpp"
 #include "pipeline/analysis/Takahashi.hpp"
-#include "terrain/Error.hpp"
+#include "core/Error.hpp"
 #include "TestSupport.hpp"
 #include "SyntheticDem.hpp"
 

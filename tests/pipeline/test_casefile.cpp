@@ -2,7 +2,7 @@
 #include "TestSupport.hpp"
 #include "pipeline/CaseFile.hpp"
 #include "pipeline/CaseSchema.hpp"
-#include "terrain/Error.hpp"
+#include "core/Error.hpp"
 
 #include <catch2/catch.hpp>
 

@@ -2,7 +2,7 @@
 // against the targets, nothing inside the terrain, no grain overlaps, and the real case.
 #include "pipeline/seeding/SedimentBed.hpp"
 #include "pipeline/seeding/SourceFill.hpp"
-#include "terrain/Error.hpp"
+#include "core/Error.hpp"
 
 #include "SyntheticDem.hpp"
 #include "YohutagawaData.hpp"

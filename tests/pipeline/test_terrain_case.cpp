@@ -3,7 +3,7 @@
 #include "pipeline/SimulateGeometry.hpp"
 #include "pipeline/TerrainCase.hpp"
 #include "solver/fem/RigidSurface.hpp"
-#include "terrain/Error.hpp"
+#include "core/Error.hpp"
 
 #include "SyntheticCase.hpp"
 

@@ -6,7 +6,7 @@
 #include "solver/sph/BinghamViscosity.hpp"
 #include "solver/sph/ElasticPlasticHydro.hpp"
 #include "solver/sph/Murnaghan.hpp"
-#include "terrain/Error.hpp"
+#include "core/Error.hpp"
 
 using namespace sabo::solver;
 

@@ -4,7 +4,7 @@
 
 #include "solver/fem/ClosestPoint.hpp"
 #include "solver/fem/RigidSurface.hpp"
-#include "terrain/Error.hpp"
+#include "core/Error.hpp"
 
 using namespace sabo::solver;
 

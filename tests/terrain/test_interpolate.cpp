@@ -1,5 +1,5 @@
 // Scattered points -> surface (terrain/Interpolate): exactness, convergence, hull handling.
-#include "terrain/Error.hpp"
+#include "core/Error.hpp"
 #include "terrain/Interpolate.hpp"
 
 #include <catch2/catch.hpp>

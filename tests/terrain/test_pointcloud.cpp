@@ -1,6 +1,6 @@
 // Reading, cleaning and reprojecting raw elevation points (terrain/PointCloud).
 #include "TestSupport.hpp"
-#include "terrain/Error.hpp"
+#include "core/Error.hpp"
 #include "terrain/PointCloud.hpp"
 #include "terrain/gdal/Gdal.hpp"
 

@@ -2,7 +2,7 @@
 #include "TestSupport.hpp"
 #include "terrain/Contours.hpp"
 #include "terrain/Derivatives.hpp"
-#include "terrain/Error.hpp"
+#include "core/Error.hpp"
 #include "terrain/Raster.hpp"
 #include "terrain/gdal/Gdal.hpp"
 

@@ -1,7 +1,7 @@
 // Real public elevation data as users meet it (tests/data/real/README.md): a GSI DEM5A
 // point export in geographic JGD2011 with nodata rows, and an alpine GeoTIFF DEM.
 #include "TestSupport.hpp"
-#include "terrain/Error.hpp"
+#include "core/Error.hpp"
 #include "terrain/Interpolate.hpp"
 #include "terrain/PointCloud.hpp"
 

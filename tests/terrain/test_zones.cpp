@@ -3,7 +3,7 @@
 #include "TestSupport.hpp"
 #include "YohutagawaData.hpp"
 #include "SyntheticDem.hpp"
-#include "terrain/Error.hpp"
+#include "core/Error.hpp"
 #include "terrain/Interpolate.hpp"
 #include "terrain/PointCloud.hpp"
 #include "terrain/Zones.hpp"
