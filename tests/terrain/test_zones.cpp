@@ -198,15 +198,13 @@ TEST_CASE("the shipped Yohutagawa zones read with their roles and land on the po
     CHECK(signedArea(outer) > 0);
     CHECK((outer.front().x != outer.back().x || outer.front().y != outer.back().y));
 
-    // Finding: the deposition ring crosses itself next to the check dam (its two vertices
-    // on the dam line are in swapped order). Reference point from GEOS:
-    //   ogrinfo -dialect sqlite -sql "select IsValidReason(geometry) ..." on the zones
-    //   reprojected by ogr2ogr -t_srs EPSG:32652 -> Self-intersection[552025.382 3141444.049]
-    const auto cross = zones.find("deposition")->selfIntersection();
-    REQUIRE(cross);
-    CHECK(std::hypot(cross->x - 552025.382, cross->y - 3141444.049) < 0.01);
-    for (const Zone& z : zones.zones)
-        if (z.name != "deposition") CHECK_FALSE(z.selfIntersection());
+    // The shipped zones file is the corrected one: its deposition ring no longer crosses
+    // itself next to the check dam (the earlier file had two vertices on the dam line in
+    // swapped order; GEOS's IsValidReason put the crossing at 552025.382 3141444.049).
+    for (const Zone& z : zones.zones) {
+        INFO(z.name);
+        CHECK_FALSE(z.selfIntersection());
+    }
 
     WARN(fmt::format("source area {:.0f} m2, transfer {:.0f} m2, intercept {:.0f} m2, deposition "
                      "{:.0f} m2", zones.find("source")->area(), zones.find("transfer")->area(),
