@@ -32,3 +32,8 @@ endforeach()
 if(SABO_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
+
+# docs/case-file.md must be what `pipeline schema` prints now (CheckCaseFileDoc.cmake).
+add_test(NAME docs_case_file_current
+  COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:pipeline> -DDOC=${PROJECT_SOURCE_DIR}/docs/case-file.md
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/CheckCaseFileDoc.cmake)
