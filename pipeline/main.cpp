@@ -9,12 +9,12 @@
 // Exit codes: 0 success, 2 bad input (the message names file, key and value),
 // 130 simulate interrupted (Ctrl-C; a checkpoint was written, --resume continues),
 // 1 any other failure.
-#include "pipeline/Analyse.hpp"
-#include "pipeline/BuildRigidMeshes.hpp"
-#include "pipeline/BuildTerrain.hpp"
-#include "pipeline/CaseSchema.hpp"
-#include "pipeline/Simulate.hpp"
-#include "pipeline/TerrainSimulate.hpp"
+#include "pipeline/analyse/Analyse.hpp"
+#include "pipeline/build_terrain/BuildRigidMeshes.hpp"
+#include "pipeline/build_terrain/BuildTerrain.hpp"
+#include "pipeline/schema/CaseSchema.hpp"
+#include "pipeline/simulate/Simulate.hpp"
+#include "pipeline/simulate/TerrainSimulate.hpp"
 #include "core/Error.hpp"
 
 #include <CLI/CLI.hpp>

@@ -1,7 +1,7 @@
 #pragma once
 // Drawing on a cairo canvas: colours, RAII for cairo objects, text, and the map frame's
 // world-to-pixel transform. Shared by the preview and the analysis maps.
-#include "pipeline/Preview.hpp"
+#include "pipeline/build_terrain/Preview.hpp"
 
 #include <cairo.h>
 

@@ -2,12 +2,12 @@
 // (issue: a cone of particles, a box of deposit straddling two zones, a monitor with
 // grains removed by a known depth, Takahashi against hand values, a front at a known
 // speed).
-#include "pipeline/analysis/DepositMap.hpp"
-#include "pipeline/analysis/Deposition.hpp"
-#include "pipeline/analysis/Erosion.hpp"
-#include "pipeline/analysis/FrontTracker.hpp"
-#include "pipeline/analysis/ProbeTable.hpp"
-#include "pipeline/analysis/Takahashi.hpp"
+#include "pipeline/analyse/DepositMap.hpp"
+#include "pipeline/measures/Deposition.hpp"
+#include "pipeline/measures/Erosion.hpp"
+#include "pipeline/measures/FrontTracker.hpp"
+#include "pipeline/analyse/ProbeTable.hpp"
+#include "pipeline/analyse/Takahashi.hpp"
 #include "core/Error.hpp"
 #include "TestSupport.hpp"
 #include "SyntheticDem.hpp"

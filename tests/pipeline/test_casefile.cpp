@@ -1,7 +1,7 @@
 // The case file: schema validation, defaults, relative paths, overrides.
 #include "TestSupport.hpp"
-#include "pipeline/CaseFile.hpp"
-#include "pipeline/CaseSchema.hpp"
+#include "pipeline/case/CaseFile.hpp"
+#include "pipeline/schema/CaseSchema.hpp"
 #include "core/Error.hpp"
 
 #include <catch2/catch.hpp>

@@ -4,7 +4,7 @@
 
 #include "SyntheticDem.hpp"
 #include "TestSupport.hpp"
-#include "pipeline/HazardMaxima.hpp"
+#include "pipeline/simulate/HazardMaxima.hpp"
 #include "terrain/Raster.hpp"
 
 #include <cmath>

@@ -3,7 +3,7 @@
 #include "TestSupport.hpp"
 #include "SyntheticDem.hpp"
 #include "YohutagawaData.hpp"
-#include "pipeline/Preview.hpp"
+#include "pipeline/build_terrain/Preview.hpp"
 #include "terrain/Derivatives.hpp"
 #include "terrain/Interpolate.hpp"
 #include "terrain/PointCloud.hpp"

@@ -1,7 +1,7 @@
 // Seeding SPH slurry in the source zone and DEM grains in the sediment zone: volumes
 // against the targets, nothing inside the terrain, no grain overlaps, and the real case.
-#include "pipeline/seeding/SedimentBed.hpp"
-#include "pipeline/seeding/SourceFill.hpp"
+#include "pipeline/simulate/seeding/SedimentBed.hpp"
+#include "pipeline/simulate/seeding/SourceFill.hpp"
 #include "core/Error.hpp"
 
 #include "SyntheticDem.hpp"

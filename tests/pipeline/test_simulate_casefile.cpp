@@ -2,8 +2,8 @@
 // required keys, element-indexed keys in messages and --set, and the rule that a
 // required key is required only when its table is present.
 #include "TestSupport.hpp"
-#include "pipeline/CaseFile.hpp"
-#include "pipeline/CaseSchema.hpp"
+#include "pipeline/case/CaseFile.hpp"
+#include "pipeline/schema/CaseSchema.hpp"
 #include "core/Error.hpp"
 
 #include <catch2/catch.hpp>

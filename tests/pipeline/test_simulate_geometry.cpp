@@ -1,6 +1,6 @@
 // Rigid parts of simulate cases: closed boxes and cylinders enclose the right volume
 // with outward normals (divergence theorem).
-#include "pipeline/SimulateGeometry.hpp"
+#include "pipeline/rigid/Surfaces.hpp"
 
 #include <catch2/catch.hpp>
 

@@ -4,15 +4,15 @@
 // terrain mesh, the slurry's centre of mass moves downhill, the local origin and the
 // (not simulated) grains are written, a scenario removes the check dam, and bad inputs
 // exit 2 naming the key.
-#include "pipeline/HazardMaxima.hpp"
-#include "pipeline/SimulateGeometry.hpp"
-#include "pipeline/TerrainCase.hpp"
+#include "pipeline/simulate/HazardMaxima.hpp"
+#include "pipeline/rigid/Surfaces.hpp"
+#include "pipeline/simulate/TerrainCase.hpp"
 #include "solver/fem/RigidSurface.hpp"
 #include "solver/io/Hdf5.hpp"
 #include "solver/io/GrainSnapshot.hpp"
 #include "solver/io/Snapshot.hpp"
 #include "terrain/Raster.hpp"
-#include "pipeline/analysis/Erosion.hpp"
+#include "pipeline/measures/Erosion.hpp"
 
 #include "PipelineRun.hpp"
 #include "SyntheticCase.hpp"

@@ -1,7 +1,7 @@
 // Setting up a terrain case from build-terrain's outputs: seeded volumes, the bed lowered
 // under the sediment, nothing inside a wall, local coordinates, scenarios.
-#include "pipeline/SimulateGeometry.hpp"
-#include "pipeline/TerrainCase.hpp"
+#include "pipeline/rigid/Surfaces.hpp"
+#include "pipeline/simulate/TerrainCase.hpp"
 #include "solver/fem/RigidSurface.hpp"
 #include "core/Error.hpp"
 

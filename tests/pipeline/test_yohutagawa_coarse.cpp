@@ -11,8 +11,8 @@
 // times change.
 #include "PipelineRun.hpp"
 #include "TestSupport.hpp"
-#include "pipeline/SimulateGeometry.hpp"
-#include "pipeline/TerrainCase.hpp"
+#include "pipeline/rigid/Surfaces.hpp"
+#include "pipeline/simulate/TerrainCase.hpp"
 #include "solver/io/GrainSnapshot.hpp"
 #include "solver/io/Snapshot.hpp"
 

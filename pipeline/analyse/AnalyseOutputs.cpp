@@ -1,0 +1,189 @@
+#include "pipeline/analyse/AnalyseOutputs.hpp"
+
+#include "terrain/Raster.hpp"
+
+#include <fmt/format.h>
+#include <spdlog/spdlog.h>
+
+#include <cmath>
+#include <fstream>
+
+namespace sabo::analysis {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+std::optional<double> Observations::depositIn(const std::string& zone) const {
+    for (const auto& d : deposits)
+        if (d.zone == zone) return d.volume;
+    return std::nullopt;
+}
+
+namespace {
+
+json orNull(std::optional<double> v) { return v ? json(*v) : json(nullptr); }
+json finiteOrNull(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
+json peakJson(const Peak& p) { return {{"value", finiteOrNull(p.value)}, {"time_s", finiteOrNull(p.time)}}; }
+
+json inversionJson(const Inversion& inv) {
+    json zones = json::array();
+    for (const auto& z : inv.zones)
+        zones.push_back({{"zone", z.zone}, {"bed_slope", z.bedSlope}, {"bed_angle_deg", std::atan(z.bedSlope) * 180 / M_PI},
+                         {"concentration", z.concentration}, {"capped", z.capped},
+                         {"deposited_m3", z.depositedVolume}, {"solid_m3", z.solidVolume}});
+    return {{"zones", zones}, {"entrained_solid_m3", inv.entrainedSolidVolume}};
+}
+
+void writeRasters(const fs::path& dir, const RunAnalysis& a, const std::string& note) {
+    const std::map<std::string, std::string> meta = {{"SABO_STAGE", "analyse"}, {"SABO_NOTE", note}};
+    writeGeoTiff(a.deposit.depth, dir / "deposit_depth.tif",
+                 {"deposit depth: final material at rest minus the pre-event bed", "m", meta});
+    writeGeoTiff(a.hazards.maxDepth, dir / "max_flow_depth.tif", {"maximum flow depth", "m", meta});
+    writeGeoTiff(a.hazards.maxSpeed, dir / "max_speed.tif", {"maximum flow speed", "m/s", meta});
+    writeGeoTiff(a.hazards.maxPressure, dir / "max_pressure.tif", {"maximum dynamic pressure rho v^2", "Pa", meta});
+}
+
+void writeCsvs(const fs::path& dir, const RunAnalysis& a) {
+    {
+        std::ofstream f(dir / "front.csv");
+        f << "time_s,front_chainage_m,front_velocity_m_s\n";
+        if (a.front)
+            for (const auto& s : a.front->samples) f << fmt::format("{},{},{}\n", s.time, s.chainage, s.velocity);
+    }
+    {
+        std::ofstream f(dir / "forces.csv");
+        f << "part,phase,time_s,force_N,horizontal_force_N\n";
+        for (const auto& h : a.forces)
+            for (std::size_t k = 0; k < h.time.size(); ++k)
+                f << fmt::format("{},{},{},{},{}\n", h.part, h.phase, h.time[k], h.magnitude[k], h.horizontal[k]);
+    }
+    {
+        std::ofstream f(dir / "monitors.csv");
+        f << "monitor,quantity,time_s,value_m\n";
+        for (const auto& m : a.monitors) {
+            for (std::size_t k = 0; k < m.flowTime.size(); ++k)
+                f << fmt::format("{},flow_depth,{},{}\n", m.name, m.flowTime[k], m.flowDepth[k]);
+            for (std::size_t k = 0; k < m.erosionTime.size(); ++k)
+                f << fmt::format("{},erosion_depth,{},{}\n", m.name, m.erosionTime[k], m.erosionDepth[k]);
+        }
+    }
+}
+
+}  // namespace
+
+json runJson(const RunAnalysis& a, const AnalysisSettings& s, const Observations& obs) {
+    json j;
+    j["scenario"] = a.scenario;
+    j["end_time_s"] = a.endTime;
+    j["snapshots"] = a.snapshots;
+    j["grains_simulated"] = a.grainsSimulated;
+    j["deposit"] = {{"volume_m3", a.deposit.volume}, {"off_terrain_m3", a.deposit.offTerrainVolume},
+                    {"max_depth_m", a.deposit.maxDepth}, {"max_at", {a.deposit.maxAt.x, a.deposit.maxAt.y}},
+                    {"material_volume_m3", a.material.volume}, {"rest_speed_m_s", s.restSpeed}};
+    j["zones"] = json::array();
+    for (const auto& z : a.zones)
+        j["zones"].push_back({{"zone", z.zone}, {"deposited_m3", z.deposited}, {"present_m3", z.present},
+                              {"field_m3", orNull(obs.depositIn(z.zone))}});
+    const MassBalance& m = a.mass;
+    j["mass_balance"] = {{"released_kg", m.released}, {"deposited_kg", m.deposited},
+                         {"resting_in_source_kg", m.restingInSource}, {"moving_kg", m.moving},
+                         {"left_kg", m.left}, {"residual_kg", m.residual()},
+                         {"removed_particles", m.removedParticles}, {"removed_grains", m.removedGrains},
+                         {"outflow", {{"slurry_kg", m.slurryOutflow.mass}, {"slurry_m3", m.slurryOutflow.volume},
+                                      {"particles", m.slurryOutflow.count}, {"grains_kg", m.grainOutflow.mass},
+                                      {"grains_solid_m3", m.grainOutflow.volume}, {"grains", m.grainOutflow.count}}},
+                         {"released_slurry_volume_m3", m.releasedSlurryVolume},
+                         {"field_released_m3", orNull(obs.released)}};
+    j["monitors"] = json::array();
+    for (const auto& h : a.monitors)
+        j["monitors"].push_back({{"name", h.name},
+                                 {"max_flow_depth_m", peakJson(h.maxFlowDepth)},
+                                 {"max_erosion_depth_m", peakJson(h.maxErosion)},
+                                 {"erosion_stable_from_s", orNull(h.erosionStableFrom)},
+                                 {"flow_source", h.flowSource},
+                                 {"erosion_source", h.erosionSource}});
+    const auto& e = a.entrainment;
+    j["takahashi"] = {{"fluid_density_kg_m3", s.takahashi.fluidDensity},
+                      {"grain_density_kg_m3", s.takahashi.grainDensity},
+                      {"friction_angle_deg", s.takahashi.frictionAngleDeg},
+                      {"packed_concentration", s.takahashi.packedConcentration},
+                      {"simulated", inversionJson(e.simulated)},
+                      {"field", e.field ? inversionJson(*e.field) : json(nullptr)},
+                      {"observed_entrained_m3", orNull(e.observed)},
+                      {"grains_left_sediment_solid_m3", orNull(e.grainsLeftSolid)},
+                      {"grains_left_sediment", e.grainsLeft},
+                      {"grains_left_sediment_probes", orNull(e.grainsLeftProbe)},
+                      {"grains_moved", e.grainsMoved},
+                      {"grains_moved_solid_m3", orNull(e.grainsMovedSolid)},
+                      {"grains_moved_median_displacement_m", orNull(e.movedMedianDisplacement)},
+                      {"grains_seeded", e.grainsSeeded},
+                      {"zones_without_bed_slope", e.zonesWithoutSlope}};
+    if (a.front)
+        j["front"] = {{"source", a.front->source},
+                      {"peak_velocity_m_s", peakJson(a.front->peakVelocity)},
+                      {"peak_chainage_m", finiteOrNull(a.front->peakChainage)},
+                      {"dam_chainage_m", finiteOrNull(a.front->damChainage)},
+                      {"peak_at_dam", a.front->peakAtDam},
+                      {"final_chainage_m", a.front->samples.empty() ? json(nullptr) : json(a.front->samples.back().chainage)},
+                      {"thalweg_length_m", a.front->thalwegLength}};
+    else
+        j["front"] = nullptr;
+    j["forces"] = json::array();
+    for (const auto& h : a.forces)
+        j["forces"].push_back({{"part", h.part}, {"phase", h.phase}, {"peak_N", peakJson(h.peak)},
+                               {"peak_horizontal_N", peakJson(h.peakHorizontal)}});
+    j["kinetic_energy"] = {{"peak_slurry_J", peakJson(a.energy.peakSlurry)},
+                           {"peak_debris_J", peakJson(a.energy.peakDebris)}};
+    auto maxOf = [](const Heightfield& h) {
+        const auto r = h.range();
+        return r ? json(r->second) : json(nullptr);
+    };
+    j["hazard_maps"] = {{"source", a.hazardSource},
+                        {"max_flow_depth_m", maxOf(a.hazards.maxDepth)},
+                        {"max_speed_m_s", maxOf(a.hazards.maxSpeed)},
+                        {"max_pressure_Pa", maxOf(a.hazards.maxPressure)},
+                        {"min_depth_for_speed_m", s.hazardMinDepth}};
+    return j;
+}
+
+void writeAnalysis(const fs::path& dir, const TerrainInputs& terrain, const AnalysisSettings& s,
+                   const Observations& obs, const std::vector<RunAnalysis>& runs, const ReportContext& ctx) {
+    const RunAnalysis& a = runs.front();
+    writeRasters(dir, a, fmt::format("{} {}", ctx.caseName, a.scenario.empty() ? "base run" : a.scenario));
+    writeCsvs(dir, a);
+    {
+        std::ofstream f(dir / "scenarios.csv");
+        f << "scenario,end_time_s,deposited_m3,max_deposit_m,front_peak_m_s,front_peak_chainage_m";
+        for (const auto& z : a.zones) f << fmt::format(",{}_deposited_m3,{}_present_m3", z.zone, z.zone);
+        f << '\n';
+        for (const auto& r : runs) {
+            f << fmt::format("{},{},{},{},{},{}", r.scenario.empty() ? "base" : r.scenario, r.endTime, r.deposit.volume,
+                             r.deposit.maxDepth, r.front ? r.front->peakVelocity.value : NAN,
+                             r.front ? r.front->peakChainage : NAN);
+            for (const auto& z : r.zones) f << fmt::format(",{},{}", z.deposited, z.present);
+            f << '\n';
+        }
+    }
+    const Figures figures = drawFigures(dir, terrain, obs, runs, ctx.caseName);
+    writeReport(dir / "report.md", terrain, s, obs, runs, figures, ctx);
+
+    json summary = runJson(a, s, obs);
+    summary["case"] = {{"file", ctx.caseFile}, {"name", ctx.caseName}};
+    summary["outputs"] = {{"report", "report.md"},
+                          {"deposit_depth", "deposit_depth.tif"},
+                          {"max_flow_depth", "max_flow_depth.tif"},
+                          {"max_speed", "max_speed.tif"},
+                          {"max_pressure", "max_pressure.tif"},
+                          {"figures", {{"deposit_map", figures.depositMap}, {"max_flow_depth_map", figures.flowDepthMap}, {"zone_volumes", figures.zoneVolumes},
+                                       {"erosion", figures.erosion}, {"front", figures.front},
+                                       {"forces", figures.forces}, {"energy", figures.energy},
+                                       {"scenarios", figures.scenarios}}},
+                          {"figures_problem", figures.gnuplotProblem}};
+    summary["field"] = {{"released_m3", orNull(obs.released)}, {"entrained_solid_m3", orNull(obs.entrained)}};
+    if (obs.maxErosion) summary["field"]["max_erosion_depth_m"] = {obs.maxErosion->first, obs.maxErosion->second};
+    summary["scenarios"] = json::array();
+    for (const auto& r : runs) summary["scenarios"].push_back(runJson(r, s, obs));
+    std::ofstream(dir / "summary.json") << summary.dump(2) << '\n';
+}
+
+}  // namespace sabo::analysis

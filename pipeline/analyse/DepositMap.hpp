@@ -1,0 +1,32 @@
+#pragma once
+// The deposit map of the report (cairo, with the preview's layers): hillshade, deposit
+// depth in colour (erosion, a net loss against the pre-event bed, in blue), the zones
+// and structures, frame, north arrow, scale bar and a colour bar. The map shows the
+// zones' extent with a margin, not the whole DEM, so the deposit is legible. The same
+// drawing shows a hazard map (maximum flow depth) with another legend.
+#include "pipeline/build_terrain/Preview.hpp"
+#include "terrain/Heightfield.hpp"
+#include "terrain/Zones.hpp"
+
+#include <filesystem>
+#include <string>
+
+namespace sabo::analysis {
+
+struct DepositMapInput {
+    const Heightfield* hillshade = nullptr;
+    const Heightfield* depth = nullptr;  // m, on the hillshade's grid
+    const ZoneSet* zones = nullptr;
+    std::string title, subtitle;
+    std::string legend = "deposit depth (m)";  // the colour bar's title (the same map serves the hazard maps)
+    bool showLoss = true;                      // explain the blue of negative values
+};
+
+// The map frame: the zones (monitors aside) and every cell with |depth| >= 0.01 m,
+// grown by a 40 m margin; about 1,100 px wide.
+PreviewLayout depositMapLayout(const DepositMapInput& in);
+
+// Written under a temporary name and renamed; throws std::runtime_error when cairo fails.
+void renderDepositMap(const DepositMapInput& in, const std::filesystem::path& pngPath);
+
+}  // namespace sabo::analysis

@@ -1,0 +1,43 @@
+#pragma once
+// Hazard maps of a run (the maps RAMMS and r.avaflow users read): per terrain cell the
+// maximum over the snapshots of the flow depth, the flow speed and the dynamic pressure
+// rho v^2. Each snapshot is spread onto the DEM's cells with the deposit's
+// cloud-in-cell weights (Deposition.hpp):
+//   depth    = (slurry volume + grain bulk volume - pre-event grain bulk volume) / cell area
+//   speed    = mass-weighted mean speed of the material in the cell
+//   pressure = (mass / bulk volume in the cell) x speed^2
+// Speed and pressure count only where the depth reaches `minDepth`, so a lone splash
+// does not set a cell's maximum. Snapshots sample the run at output_interval: a peak
+// between two of them is missed: the maps simulate writes itself at every probe row
+// (pipeline/HazardMaxima.hpp; speed and pressure there are the fastest particle's) are
+// preferred when the run has them.
+#include "pipeline/analyse/SimulateRun.hpp"
+#include "terrain/Heightfield.hpp"
+
+#include <vector>
+
+namespace sabo::analysis {
+
+struct HazardMaps {
+    Heightfield maxDepth;     // m
+    Heightfield maxSpeed;     // m/s
+    Heightfield maxPressure;  // Pa
+};
+
+class HazardAccumulator {
+public:
+    // bulkFactor: grain bulk volume per solid volume, 1 / (1 - porosity).
+    HazardAccumulator(const Heightfield& dem, double minDepth, double bulkFactor, const Frame& initialGrains);
+    void add(const Frame& slurry, const Frame& grains);
+    // NaN off the terrain, 0 where nothing flowed.
+    HazardMaps maps() const { return maps_; }
+
+private:
+    std::vector<double> spread(const Frame& f, const std::vector<double>& perParticle, double scale) const;
+    const Heightfield& dem_;
+    double minDepth_, bulkFactor_;
+    std::vector<double> initialBulk_;  // m3 per cell
+    HazardMaps maps_;
+};
+
+}  // namespace sabo::analysis

@@ -1,0 +1,258 @@
+#include "pipeline/build_terrain/BuildTerrain.hpp"
+
+#include "mesh/Gmsh.hpp"
+#include "mesh/Structures.hpp"
+#include "mesh/TerrainClip.hpp"
+#include "mesh/SurfaceMesh.hpp"
+#include "mesh/TerrainMesh.hpp"
+#include "pipeline/case/OutputDir.hpp"
+#include "pipeline/build_terrain/Preview.hpp"
+#include "pipeline/case/Stopwatch.hpp"
+#include "terrain/Contours.hpp"
+#include "terrain/Derivatives.hpp"
+#include "core/Error.hpp"
+#include "terrain/Interpolate.hpp"
+#include "terrain/PointCloud.hpp"
+#include "terrain/Raster.hpp"
+#include "terrain/Zones.hpp"
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+#include <spdlog/spdlog.h>
+
+#include <fstream>
+
+namespace sabo {
+
+namespace {
+
+using nlohmann::json;
+
+json boxJson(const BoundingBox& b) { return {b.xmin, b.ymin, b.xmax, b.ymax}; }
+
+// Terrain CRS: the case's, else the points' own, else (geographic points) their UTM zone.
+Crs terrainCrs(const CaseFile& cf, const PointCloud& cloud, const PointStats& stats) {
+    if (cf.has("terrain.crs")) {
+        Crs crs = Crs::fromUserInput(cf.string("terrain.crs"), cf.where("terrain.crs"));
+        if (!crs.isProjected())
+            throw InputError(fmt::format("{} = '{}': must be a projected CRS in metres (e.g. a UTM zone)",
+                                         cf.where("terrain.crs"), cf.string("terrain.crs")));
+        return crs;
+    }
+    if (cloud.crs.isProjected()) return cloud.crs;
+    if (cloud.crs.isGeographic()) {
+        const double lon = 0.5 * (stats.bounds.xmin + stats.bounds.xmax);
+        const double lat = 0.5 * (stats.bounds.ymin + stats.bounds.ymax);
+        Crs utm = Crs::utmFor(lon, lat);
+        spdlog::info("  points are geographic ({}); projecting to {}", cloud.crs.label(), utm.label());
+        return utm;
+    }
+    throw InputError(fmt::format("{}: the points' CRS '{}' is neither projected nor geographic; set terrain.crs",
+                                 cf.file().string(), cloud.crs.label()));
+}
+
+std::vector<mesh::StructureSpec> structureSpecs(const ZoneSet& zones) {
+    std::vector<mesh::StructureSpec> specs;
+    for (const Zone* z : zones.withRole(ZoneRole::Structure)) {
+        mesh::StructureSpec s;
+        s.name = z->name;
+        s.height = z->number("height_m");
+        if (z->kind == GeometryKind::Line) {
+            s.kind = mesh::StructureSpec::Kind::Wall;
+            s.crestLine = z->line;
+            s.thickness = z->number("thickness_m");
+        } else {
+            s.kind = mesh::StructureSpec::Kind::Block;
+            s.footprint = z->rings.front();
+        }
+        specs.push_back(std::move(s));
+    }
+    return specs;
+}
+
+// A structure footprint that runs past the edge of the terrain (a building drawn
+// beyond the survey) is cut to the part over the DEM, with a warning: only that part
+// can be meshed or reached by a flow. Wholly off-terrain structures stay errors
+// (validateZones reports them).
+json clipStructuresToTerrain(ZoneSet& zones, const Heightfield& dem) {
+    json out = json::array();
+    for (Zone& z : zones.zones) {
+        if (z.role != ZoneRole::Structure || z.kind != GeometryKind::Polygon || !firstPointOffTerrain(z, dem))
+            continue;
+        const auto cut = mesh::clipToValidArea(z.rings.front(), dem);
+        if (!cut) continue;
+        const double total = cut->keptArea + cut->lostArea;
+        spdlog::warn("{}: feature '{}': {:.0f} of its {:.0f} m2 lie off the terrain (no points there); "
+                     "keeping the {:.0f} m2 over the DEM{}",
+                     zones.source, z.name, cut->lostArea, total, cut->keptArea,
+                     cut->pieces > 1 ? fmt::format(" (largest of {} pieces)", cut->pieces) : "");
+        z.rings = {cut->ring};
+        out.push_back({{"name", z.name}, {"kept_area_m2", cut->keptArea}, {"clipped_area_m2", cut->lostArea}});
+    }
+    return out;
+}
+
+}  // namespace
+
+void buildTerrain(const CaseFile& cf, const BuildTerrainOptions& options) {
+    Stopwatch total;
+    json summary, timings;
+    StagedOutput staged(options.outDir, {"terrain", "mesh"});
+    const auto terrainDir = staged.partial("terrain");
+    const auto meshDir = staged.partial("mesh");
+
+    // 1. Points: read, clean, project.
+    Stopwatch step;
+    const auto pointsPath = cf.path("terrain.points");
+    spdlog::info("[1/7] points: reading {}", pointsPath.string());
+    PointReadOptions readOptions;
+    readOptions.crs = cf.string("terrain.points_crs");
+    readOptions.nodata = cf.optionalNumber("terrain.nodata");
+    readOptions.xField = cf.string("terrain.x_field");
+    readOptions.yField = cf.string("terrain.y_field");
+    readOptions.zField = cf.string("terrain.z_field");
+    PointCloud cloud = readPoints(pointsPath, readOptions);
+    const PointStats raw = cleanPoints(cloud, readOptions.nodata, pointsPath.string());
+    const Crs crs = terrainCrs(cf, cloud, raw);
+    cloud = toCrs(std::move(cloud), crs);
+    const PointStats stats = cleanPoints(cloud, std::nullopt, pointsPath.string());
+    spdlog::info("  {} read, {} non-finite and {} nodata dropped, {} duplicates merged → {} points", raw.read,
+                 raw.nonFinite, raw.nodata, raw.duplicatesMerged, stats.kept);
+    spdlog::info("  bounds x {:.1f}..{:.1f}, y {:.1f}..{:.1f} ({}), z {:.2f}..{:.2f} m, mean spacing {:.2f} m",
+                 stats.bounds.xmin, stats.bounds.xmax, stats.bounds.ymin, stats.bounds.ymax, crs.label(),
+                 stats.zmin, stats.zmax, stats.meanSpacing);
+    summary["points"] = {{"file", pointsPath.string()}, {"source_crs", raw.read ? readOptions.crs : ""},
+                         {"read", raw.read}, {"non_finite_dropped", raw.nonFinite},
+                         {"nodata_dropped", raw.nodata}, {"duplicates_merged", raw.duplicatesMerged},
+                         {"kept", stats.kept}, {"bounds", boxJson(stats.bounds)},
+                         {"z_min", stats.zmin}, {"z_max", stats.zmax}, {"mean_spacing_m", stats.meanSpacing}};
+    timings["points_s"] = step.lap();
+
+    // 2. Surface: Delaunay + interpolation onto the grid; leave-out check.
+    const std::string methodName = cf.string("terrain.interpolation");
+    const InterpolationMethod method = *methodFromString(methodName);
+    const double cell = cf.number("terrain.cell_size");
+    SurfaceInterpolator surface(cloud);
+    BoundingBox box = surface.hullBox();
+    if (cf.has("terrain.bounds")) {
+        const auto b = cf.numbers("terrain.bounds");
+        if (!(b[0] < b[2] && b[1] < b[3]))
+            throw InputError(fmt::format("{} = [{}]: expected [xmin, ymin, xmax, ymax] with xmin < xmax and ymin < ymax",
+                                         cf.where("terrain.bounds"), fmt::join(b, ", ")));
+        box = BoundingBox{b[0], b[1], b[2], b[3]};
+    }
+    const GridSpec grid = GridSpec::covering(box, cell);
+    if (static_cast<double>(grid.nx) * grid.ny > 4e8)
+        throw InputError(fmt::format("{} = {}: the grid would have {} x {} cells; use a larger cell size",
+                                     cf.where("terrain.cell_size"), cell, grid.nx, grid.ny));
+    spdlog::info("[2/7] surface: {} interpolation onto {} x {} cells of {} m", methodName, grid.nx, grid.ny, cell);
+    Heightfield dem = surface.grid(grid, method);
+    const auto zr = dem.range();
+    if (!zr) throw InputError(fmt::format("{}: no DEM cell lies inside the points' convex hull; check terrain.bounds",
+                                          cf.file().string()));
+    const double fraction = cf.number("terrain.leave_out_fraction");
+    const auto leave = leaveOutCheck(cloud, fraction, static_cast<unsigned>(cf.integer("terrain.leave_out_seed")), method);
+    spdlog::info("  {} valid cells, z {:.2f}..{:.2f} m; leave-out ({:.0f}% = {} points) RMSE {:.3f} m, max {:.3f} m",
+                 dem.validCount(), zr->first, zr->second, 100 * fraction, leave.withheld, leave.rmse, leave.maxAbs);
+    summary["dem"] = {{"crs", crs.label()}, {"crs_wkt", crs.wkt()}, {"cell_size_m", cell},
+                      {"registration", "cell-centre"}, {"nx", grid.nx}, {"ny", grid.ny},
+                      {"bounds", {grid.xmin, grid.ymin(), grid.xmax(), grid.ymax}},
+                      {"interpolation", methodName}, {"valid_cells", dem.validCount()},
+                      {"valid_area_m2", dem.validArea()}, {"z_min", zr->first}, {"z_max", zr->second}};
+    summary["leave_out"] = {{"fraction", fraction}, {"seed", cf.integer("terrain.leave_out_seed")},
+                            {"withheld", leave.withheld}, {"rmse_m", leave.rmse}, {"max_abs_m", leave.maxAbs}};
+    timings["surface_s"] = step.lap();
+
+    // 3. Rasters.
+    spdlog::info("[3/7] rasters: dem.tif, slope.tif, hillshade.tif, contours.gpkg");
+    const std::map<std::string, std::string> meta = {{"SABO_INTERPOLATION", methodName},
+                                                     {"SABO_SOURCE", pointsPath.filename().string()}};
+    writeGeoTiff(dem, terrainDir / "dem.tif", {"elevation", "m", meta, RasterType::Float32});
+    writeGeoTiff(slopeDegrees(dem), terrainDir / "slope.tif", {"slope angle", "degree", meta, RasterType::Float32});
+    const Heightfield shade = hillshade(dem);
+    writeGeoTiff(shade, terrainDir / "hillshade.tif", {"hillshade (azimuth 315, altitude 45)", "", meta, RasterType::Byte});
+    const double interval = cf.number("terrain.contour_interval");
+    const auto contours = contourLines(dem, interval);
+    writeContours(contours, crs, terrainDir / "contours.gpkg");
+    summary["contours"] = {{"interval_m", interval}, {"lines", contours.size()}};
+    timings["rasters_s"] = step.lap();
+
+    // 4. Zones: read, reproject, validate, bed slopes.
+    const auto zonesPath = cf.path("terrain.zones");
+    spdlog::info("[4/7] zones: reading {}", zonesPath.string());
+    ZoneSet zones = readZones(zonesPath, crs);
+    summary["structures_clipped_to_terrain"] = clipStructuresToTerrain(zones, dem);
+    validateZones(zones, dem);
+    computeBedSlopes(zones, dem);
+    writeZones(zones, terrainDir / "zones.gpkg");
+    json zj = json::array();
+    for (const Zone& z : zones.zones) {
+        json j = {{"name", z.name}, {"role", toString(z.role)}};
+        if (z.kind == GeometryKind::Polygon) j["area_m2"] = z.area();
+        if (z.bedSlope) {
+            j["bed_slope"] = *z.bedSlope;
+            j["thalweg_length_m"] = z.thalwegLength;
+            j["elevation_drop_m"] = z.elevationDrop;
+            spdlog::info("  {} ({}): bed slope {:.4f} over {:.1f} m of thalweg (drop {:.1f} m)", z.name,
+                         toString(z.role), *z.bedSlope, z.thalwegLength, z.elevationDrop);
+        }
+        zj.push_back(j);
+    }
+    summary["zones"] = zj;
+    timings["zones_s"] = step.lap();
+
+    // 5. Meshes: terrain shell and structure solids (MSH 4.1).
+    spdlog::info("[5/7] meshes: terrain and structures (gmsh)");
+    mesh::GmshSession gmsh;
+    mesh::TerrainMeshOptions meshOptions;
+    meshOptions.edgeLength = cf.number("mesh.edge_length");
+    meshOptions.farEdgeLength = cf.number("mesh.far_edge_length");
+    meshOptions.flowPathWidth = cf.number("mesh.flow_path_width");
+    if (auto c = zones.withRole(ZoneRole::Centreline); !c.empty()) meshOptions.flowPath = c.front()->line;
+    const mesh::SurfaceMesh terrainMesh = mesh::meshTerrain(dem, meshOptions);
+    mesh::writeMsh(terrainMesh, meshDir / "terrain.msh");
+    const int tp = terrainMesh.partIndex("terrain");
+    spdlog::info("  terrain: {} nodes, {} triangles, plan area {:.0f} m2 (DEM valid area {:.0f} m2)",
+                 terrainMesh.nodes.size(), terrainMesh.triangles.size(), terrainMesh.planArea(tp), dem.validArea());
+    json meshj;
+    meshj["terrain"] = {{"file", "mesh/terrain.msh"}, {"nodes", terrainMesh.nodes.size()},
+                        {"triangles", terrainMesh.triangles.size()}, {"area_m2", terrainMesh.area(tp)},
+                        {"plan_area_m2", terrainMesh.planArea(tp)}};
+    mesh::SurfaceMesh structureMesh;
+    const auto solids = mesh::meshStructures(structureSpecs(zones), dem, cf.number("mesh.structure_edge_length"),
+                                             structureMesh);
+    mesh::writeMsh(structureMesh, meshDir / "structures.msh");
+    json sj = json::array();
+    for (const auto& s : solids) {
+        const int p = structureMesh.partIndex(s.name);
+        spdlog::info("  {}: base {:.2f} m, top {:.2f} m, footprint {:.1f} m2, volume {:.1f} m3, {} triangles", s.name,
+                     s.baseZ, s.topZ, s.footprintArea, s.volume, structureMesh.triangleCount(p));
+        sj.push_back({{"name", s.name}, {"base_z_m", s.baseZ}, {"top_z_m", s.topZ},
+                      {"footprint_area_m2", s.footprintArea}, {"volume_m3", s.volume},
+                      {"triangles", structureMesh.triangleCount(p)}, {"area_m2", structureMesh.area(p)}});
+    }
+    meshj["structures"] = {{"file", "mesh/structures.msh"}, {"parts", sj}};
+    summary["mesh"] = meshj;
+    timings["meshes_s"] = step.lap();
+
+    // 6. Preview picture.
+    spdlog::info("[6/7] preview: terrain/preview.png");
+    PreviewInput preview{&dem, &shade, &contours, &zones,
+                         fmt::format("{} — terrain, zones and structures", cf.string("case.name")), interval};
+    renderPreview(preview, terrainDir / "preview.png");
+    timings["preview_s"] = step.lap();
+
+    // 7. Summary, then publish the folders.
+    timings["total_s"] = total.seconds();
+    summary["case"] = {{"file", cf.file().string()}, {"name", cf.string("case.name")}};
+    summary["timings"] = timings;
+    {
+        std::ofstream os(terrainDir / "summary.json");
+        os << summary.dump(2) << "\n";
+        if (!os) throw std::runtime_error((terrainDir / "summary.json").string() + ": write failed");
+    }
+    staged.commit();
+    spdlog::info("[7/7] done in {:.1f} s: {}", total.seconds(), (options.outDir / "terrain").string());
+}
+
+}  // namespace sabo

@@ -1,0 +1,448 @@
+// `pipeline simulate`: the run loop. Steps (README, "pipeline simulate"):
+//   1. read and check the case (SimulateSetup), before any output exists;
+//   2. build the solver: walls, then fluid blocks (or the checkpoint with --resume);
+//   3. step to end_time, writing snapshots, probe rows and checkpoints on their
+//      simulated-time schedules, with a progress line;
+//   4. write the last snapshot and summary.json and rename simulate.partial -> simulate.
+// Schedules are indices (output k at k * interval), so a resumed run writes exactly the
+// rows and snapshots an uninterrupted one would.
+#include "pipeline/simulate/Simulate.hpp"
+
+#include "pipeline/simulate/FlowProbes.hpp"
+#include "pipeline/simulate/HazardMaxima.hpp"
+#include "pipeline/simulate/RestDetector.hpp"
+
+#include <csignal>
+#include <cstdio>
+#include <fstream>
+#include <limits>
+#include <memory>
+#include <optional>
+#include <unistd.h>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+#include <omp.h>
+#include <spdlog/spdlog.h>
+
+#include "pipeline/case/OutputDir.hpp"
+#include "pipeline/simulate/SimulateProgress.hpp"
+#include "pipeline/simulate/SimulateSetup.hpp"
+#include "pipeline/simulate/TerrainSimulate.hpp"
+#include "solver/io/Checkpoint.hpp"
+#include "solver/io/GrainSnapshot.hpp"
+#include "solver/io/Probes.hpp"
+#include "solver/io/Snapshot.hpp"
+#include "solver/io/Walls.hpp"
+#include "core/Error.hpp"
+
+namespace sabo {
+
+namespace fs = std::filesystem;
+namespace io = solver::io;
+using solver::Vec3;
+namespace dem = solver::dem;
+
+namespace {
+
+// The one global: a signal handler may only set a flag. A second signal while the
+// checkpoint is written ends the process at once (the previous checkpoint stays intact:
+// checkpoints are written under a temporary name).
+volatile std::sig_atomic_t gStopSignal = 0;
+extern "C" void onStopSignal(int sig) {
+    if (gStopSignal) std::_Exit(128 + sig);
+    gStopSignal = sig;
+}
+
+class StopSignals {
+public:
+    StopSignals() {
+        gStopSignal = 0;
+        oldInt_ = std::signal(SIGINT, onStopSignal);
+        oldTerm_ = std::signal(SIGTERM, onStopSignal);
+    }
+    ~StopSignals() {
+        std::signal(SIGINT, oldInt_);
+        std::signal(SIGTERM, oldTerm_);
+    }
+    StopSignals(const StopSignals&) = delete;
+    StopSignals& operator=(const StopSignals&) = delete;
+
+private:
+    void (*oldInt_)(int);
+    void (*oldTerm_)(int);
+};
+
+// Event k of a schedule is due at k * interval.
+struct Schedule {
+    double interval;
+    double next = 0;  // index of the next event (a double: stored in checkpoints as is)
+    bool due(double t) const { return t >= next * interval; }
+    void advance(double t) {
+        while (next * interval <= t) next += 1;
+    }
+};
+
+double kineticEnergy(const solver::Particles& p) {
+    double e = 0;  // serial: a fixed summation order
+    for (std::size_t i = 0; i < p.size(); ++i) e += 0.5 * p.m[i] * p.v[i].squaredNorm();
+    return e;
+}
+Vec3 momentum(const solver::Particles& p) {
+    Vec3 s = Vec3::Zero();
+    for (std::size_t i = 0; i < p.size(); ++i) s += p.m[i] * p.v[i];
+    return s;
+}
+double totalMass(const solver::Particles& p) {
+    double s = 0;
+    for (double m : p.m) s += m;
+    return s;
+}
+
+}  // namespace
+
+int simulate(const CaseFile& cf, const SimulateOptions& o) {
+    // 1. The case, checked before anything is written.
+    // gmsh::initialize (reading .msh walls) resets OpenMP to 1 thread: restore the default.
+    const int defaultThreads = omp_get_max_threads();
+    const SimulationCase sc = readSimulationCase(cf, {o.outDir, o.scenario});
+    const std::string stage = simulateStageName(o.scenario);
+    const int threads = o.threads > 0 ? o.threads : sc.threads;
+    omp_set_num_threads(threads > 0 ? threads : defaultThreads);
+    const fs::path checkpointName = "checkpoint.h5";
+    const fs::path resumeFrom = o.outDir / (stage + ".partial") / checkpointName;
+    if (o.resume && !fs::exists(resumeFrom))
+        throw InputError(fmt::format("--resume: nothing to resume: {} does not exist (run without --resume to start)",
+                                     resumeFrom.string()));
+
+    // 2. Solver with walls and particles (fresh: overlap checked here, still before output).
+    const std::unique_ptr<solver::CoupledSolver> run = buildCoupledSolver(sc, !o.resume);
+    solver::Solver& solver = run->sph();
+    const dem::Grains& grains = run->dem().grains();
+    const bool hasGrains = !sc.grains.empty();
+    std::vector<std::string> materialNames;
+    for (const auto& m : sc.materials) materialNames.push_back(m.name);
+    const std::size_t parts = solver.partNames().size();
+
+    if (!o.resume && fs::exists(resumeFrom))
+        spdlog::warn("simulate: starting afresh; the interrupted run in {} is discarded (--resume continues it)",
+                     resumeFrom.parent_path().string());
+    StagedOutput staged(o.outDir, {stage}, o.resume ? StagedOutput::Start::Continue : StagedOutput::Start::Fresh);
+    const fs::path dir = staged.partial(stage);
+    io::SnapshotSeries series(dir, sc.config.dim, materialNames);
+    std::optional<io::GrainSnapshotSeries> grainSeries;  // same index and times as `series`
+    if (hasGrains) grainSeries.emplace(dir, sc.grains.materialNames());
+    auto writeSnapshot = [&](double t, std::int64_t step) {
+        series.write(solver.particles(), t, step, solver.particleVolumes(), run->slurryOutflow());
+        if (grainSeries) grainSeries->write(grains, t, step, run->debrisOutflow());
+    };
+    std::vector<solver::TriangleSurface> walls;
+    for (const auto& r : sc.rigids) walls.push_back(r.surface);
+    io::writeWalls(dir, walls);
+    if (sc.terrain) {
+        std::size_t grains = 0;
+        for (const auto& g : sc.terrain->sediments) grains += g.centres.size();
+        if (!o.resume) writeGrains(dir, *sc.terrain);
+        spdlog::info("simulate: local coordinates x = x_crs - ({:.3f}, {:.3f}) in {}; walls: {}", sc.terrain->originX,
+                     sc.terrain->originY, sc.terrain->crsName, fmt::join(solver.partNames(), ", "));
+        if (grains && !hasGrains)
+            spdlog::warn("simulate: {} DEM grains seeded in the sediment zones are written to grains.h5/grains_seeded.xdmf "
+                         "for inspection but NOT simulated: the case has no [[grain_material]] for them",
+                         grains);
+    }
+    Schedule outputs{sc.outputInterval}, probeRows{sc.probeInterval}, checkpoints{sc.checkpointInterval};
+    std::vector<Vec3> impulse(parts, Vec3::Zero());  // of the fluid on each part since the last probe row, N s
+    std::vector<Vec3> impulseDebris(parts, Vec3::Zero());  // of the grains
+    double probeSince = 0.0;
+    std::unique_ptr<io::ProbeFile> probes;
+    // Terrain runs: front chainage, fastest particle, slurry depth at the monitors.
+    std::optional<FlowProbes> flow;
+    // Weak compressibility (PHYSICS.md 2): c0 >= 10 v_max was checked against the
+    // velocity scale before the run; the run checks it against the speeds it reaches.
+    double c0Min = std::numeric_limits<double>::infinity(), maxSpeed = 0.0, maxSpeedAt = 0.0;
+    for (const auto& m : sc.materials) c0Min = std::min(c0Min, m.c0);
+    bool machWarned = false;
+    std::optional<HazardMaxima> hazard;  // per-cell maxima of flow depth, speed, rho v^2
+    if (sc.terrain) {
+        flow.emplace(*sc.terrain, sc.terrain->monitorRadius, hasGrains);
+        hazard.emplace(sc.terrain->dem, Vec2{sc.terrain->originX, sc.terrain->originY});
+    }
+    std::vector<std::string> flowColumns = flow ? flow->columns() : std::vector<std::string>{};
+    std::optional<RestDetector> rest;  // simulate.stop_at_rest
+    bool atRest = false;
+    if (sc.rest.enabled) {
+        rest.emplace(sc.rest);
+        flowColumns.push_back("moving_mass_fraction");
+    }
+    // The outflow boundary: what has left the model so far (cumulative), per phase.
+    const bool outflow = sc.outflow.active();
+    if (outflow)
+        for (const char* c : {"outflow_slurry_kg", "outflow_slurry_m3", "outflow_particles", "outflow_debris_kg",
+                              "outflow_debris_solid_m3", "outflow_grains"})
+            flowColumns.push_back(c);
+    // Energy available to the flow: potential over the case height plus kinetic at the
+    // velocity scale (which covers the initial speeds). Walls do no net work, so more
+    // than twice that is an instability, not physics.
+    double energyBound = std::numeric_limits<double>::infinity();  // set once the particles exist
+
+    auto writeCheckpoint = [&] {
+        std::vector<double> J, JD;
+        for (const Vec3& j : impulse) J.insert(J.end(), {j.x(), j.y(), j.z()});
+        for (const Vec3& j : impulseDebris) JD.insert(JD.end(), {j.x(), j.y(), j.z()});
+        io::Checkpoint c{solver.state(), solver.partNames(), materialNames, sc.fingerprint(),
+                         {{"schedule", {outputs.next, probeRows.next, checkpoints.next, double(series.snapshots().size())}},
+                          {"probe_impulse", J},
+                          {"probe_impulse_debris", JD},
+                          {"probe_since", {probeSince}}},
+                         std::nullopt};
+        c.run["max_speed"] = {maxSpeed, maxSpeedAt};
+        if (hazard) c.run["hazard_maxima"] = hazard->state();
+        if (rest) c.run["rest"] = rest->state();
+        if (hasGrains) c.grains = io::GrainCheckpoint{grains, run->dem().state(), run->stepCap()};
+        io::writeCheckpoint(dir / checkpointName, solver.particles(), c);
+    };
+    auto writeProbe = [&](const solver::StepInfo& s, bool instantaneous) {
+        io::ProbeRow row{s.time, s.dt, s.step, std::string(solver::toString(s.criterion)),
+                         kineticEnergy(solver.particles()), momentum(solver.particles()), {}, solver::kineticEnergy(grains),
+                         {}, {}};
+        for (std::size_t k = 0; k < grains.size(); ++k) row.momentum += grains.m[k] * grains.v[k];
+        double fastest = 0.0;
+        for (const Vec3& v : solver.particles().v) fastest = std::max(fastest, v.squaredNorm());
+        fastest = std::sqrt(fastest);
+        const std::vector<double> volume = solver.particleVolumes();
+        const solver::OutflowTally &outSlurry = run->slurryOutflow(), &outDebris = run->debrisOutflow();
+        if (flow)
+            row.extras = flow->sample(solver.particles(), volume, grains, grains.size() + std::size_t(outDebris.count),
+                                      fastest);
+        if (rest) {
+            const double moving = rest->movingFraction(solver.particles(), grains);
+            row.extras.push_back(moving);
+            atRest = rest->update(s.time, moving);
+        }
+        if (outflow)
+            for (double x : {outSlurry.mass, outSlurry.volume, double(outSlurry.count), outDebris.mass, outDebris.volume,
+                             double(outDebris.count)})
+                row.extras.push_back(x);
+        if (hazard) hazard->sample(solver.particles(), volume);
+        if (fastest > maxSpeed) maxSpeed = fastest, maxSpeedAt = s.time;
+        if (!machWarned && maxSpeed > 0.1 * c0Min) {
+            machWarned = true;
+            spdlog::warn("simulate: at t = {:.4g} s a particle moves at {:.3g} m/s, Mach {:.3f} > 0.1 for c0 = {:.4g} m/s: "
+                         "density errors may exceed ~1% there; a larger simulate.velocity_scale (or c0) keeps the run "
+                         "weakly compressible (summary.json: max_mach)",
+                         s.time, maxSpeed, maxSpeed / c0Min, c0Min);
+        }
+        const double span = s.time - probeSince;
+        for (std::size_t k = 0; k < parts; ++k)
+        {
+            const bool now = instantaneous || !(span > 0);
+            row.partForces.push_back(now ? solver.partForces()[k] : Vec3(impulse[k] / span));
+            row.debrisForces.push_back(now ? run->debrisPartForces()[k] : Vec3(impulseDebris[k] / span));
+        }
+        const double energy = row.kineticEnergy + row.kineticEnergyDebris;
+        if (!std::isfinite(energy) || energy > energyBound)
+            throw std::runtime_error(fmt::format("the run diverged at t = {} s (step {}, dt = {:.3g} s limited by {}): "
+                                                 "kinetic energy {:.4g} J exceeds twice the energy available to the "
+                                                 "flow ({:.4g} J); try a smaller simulate.cfl or a larger material c0",
+                                                 s.time, s.step, s.dt, row.criterion, energy, energyBound));
+        probes->write(row);
+        std::fill(impulse.begin(), impulse.end(), Vec3::Zero());
+        std::fill(impulseDebris.begin(), impulseDebris.end(), Vec3::Zero());
+        probeSince = s.time;
+    };
+
+    if (o.resume) {
+        const io::Checkpoint c = io::readCheckpoint(resumeFrom, solver.particles());
+        if (c.fingerprint != sc.fingerprint() || c.partNames != solver.partNames() || c.materialNames != materialNames)
+            throw InputError(fmt::format("{}: --resume: the checkpoint {} was written for different physics, walls or "
+                                         "materials; only end_time, intervals and threads may change between runs",
+                                         cf.file().string(), resumeFrom.string()));
+        const auto& sched = c.run.at("schedule");
+        outputs.next = sched.at(0), probeRows.next = sched.at(1), checkpoints.next = sched.at(2);
+        const auto& J = c.run.at("probe_impulse");
+        for (std::size_t k = 0; k < parts; ++k) impulse[k] = {J.at(3 * k), J.at(3 * k + 1), J.at(3 * k + 2)};
+        if (hasGrains) {
+            const auto& JD = c.run.at("probe_impulse_debris");
+            for (std::size_t k = 0; k < parts; ++k) impulseDebris[k] = {JD.at(3 * k), JD.at(3 * k + 1), JD.at(3 * k + 2)};
+        }
+        probeSince = c.run.at("probe_since").at(0);
+        if (hazard) hazard->restore(c.run.at("hazard_maxima"));
+        if (rest) {
+            if (!c.run.count("rest"))
+                throw InputError(fmt::format("{}: --resume: the checkpoint {} was written without simulate.stop_at_rest; "
+                                             "resume with the setting it was started with",
+                                             cf.file().string(), resumeFrom.string()));
+            rest->restore(c.run.at("rest"));
+        }
+        maxSpeed = c.run.at("max_speed").at(0), maxSpeedAt = c.run.at("max_speed").at(1);
+        machWarned = maxSpeed > 0.1 * c0Min;
+        if (hasGrains != c.grains.has_value())
+            throw InputError(fmt::format("{}: --resume: the checkpoint {} {} grains but the case {}", cf.file().string(),
+                                         resumeFrom.string(), c.grains ? "has" : "has no", hasGrains ? "has" : "has none"));
+        if (c.grains) {
+            run->dem().grains() = c.grains->grains;
+            run->resume(c.state, c.grains->dem, c.grains->stepCap);
+        } else {
+            run->resume(c.state, {}, std::numeric_limits<double>::infinity());
+        }
+        series.resumeAfter(static_cast<std::size_t>(sched.at(3)));
+        if (grainSeries) grainSeries->resumeAfter(static_cast<std::size_t>(sched.at(3)));
+        probes = std::make_unique<io::ProbeFile>(dir / "probes.csv", solver.partNames(), c.state.step, flowColumns);
+        spdlog::info("simulate: resuming {} at t = {} s, step {} ({} snapshots so far)", resumeFrom.string(),
+                     solver.time(), solver.stepCount(), series.snapshots().size());
+    } else {
+        run->initialize();
+        probes = std::make_unique<io::ProbeFile>(dir / "probes.csv", solver.partNames(), -1, flowColumns);
+        const solver::StepInfo start{0, 0.0, 0.0, solver::StepCriterion::Cfl};
+        writeProbe(start, true);
+        probeRows.advance(0.0);
+        writeSnapshot(0.0, 0);
+        outputs.advance(0.0);
+        checkpoints.advance(0.0);
+    }
+    // Released: what is in the run plus what has left it (a resumed run's arrays hold only the former).
+    double grainMass = run->debrisOutflow().mass;
+    for (double m : grains.m) grainMass += m;
+    const double mass0 = totalMass(solver.particles()) + run->slurryOutflow().mass;
+    energyBound = 2.0 * (mass0 + grainMass) * (sc.config.gravity.norm() * sc.fallHeight + 0.5 * sc.velocityScale * sc.velocityScale);
+    spdlog::info("simulate: {} particles ({}D, L0 = {:.4g} m, h = {:.4g} m), {} materials (c0 = {:.4g} m/s for velocity "
+                 "scale {:.4g} m/s), {} wall parts, {} threads; to t = {} s, snapshots every {} s",
+                 solver.particles().size(), sc.config.dim, sc.config.particle_spacing, solver.kernel().h(),
+                 sc.materials.size(), sc.materials[0].c0, sc.velocityScale, parts, omp_get_max_threads(), sc.endTime,
+                 sc.outputInterval);
+
+    if (outflow)
+        spdlog::info("simulate: outflow boundary: particles and grains leave the run when {} (so far: {} particles, {} "
+                     "grains)",
+                     fmt::join(outflowRuleText(sc.outflow), " or "), run->slurryOutflow().count,
+                     run->debrisOutflow().count);
+
+    // 3. The run.
+    const StopSignals signals;
+    SimulateProgress progress(solver.time(), sc.endTime, solver.stepCount(), isatty(fileno(stderr)) != 0);
+    bool stopped = false;
+    solver::StepInfo last{solver.stepCount(), solver.time(), 0.0, solver::StepCriterion::Cfl};
+    try {
+        while (solver.time() < sc.endTime) {
+            last = run->step();
+            for (std::size_t k = 0; k < parts; ++k) {
+                impulse[k] += last.dt * solver.partForces()[k];
+                impulseDebris[k] += last.dt * run->debrisPartForces()[k];
+            }
+            if (probeRows.due(last.time)) {
+                writeProbe(last, false);
+                probeRows.advance(last.time);
+                if (atRest) {
+                    spdlog::info("simulate: the flow has come to rest: under {:.3g}% of the mass faster than {} m/s "
+                                 "since t = {:.4g} s; the run ends at t = {:.4g} s (simulate.stop_at_rest)",
+                                 100 * sc.rest.massFraction, sc.rest.speed, *rest->restSince(), last.time);
+                    break;
+                }
+            }
+            if (outputs.due(last.time)) {
+                writeSnapshot(last.time, last.step);
+                outputs.advance(last.time);
+            }
+            if (checkpoints.due(last.time)) {
+                writeCheckpoint();
+                checkpoints.advance(last.time);
+            }
+            progress.update(last.time, last.step);
+            if (gStopSignal || (o.stopAt && last.time >= *o.stopAt && last.time < sc.endTime)) {
+                stopped = true;
+                break;
+            }
+        }
+        if (stopped) {
+            writeCheckpoint();
+            progress.finish(solver.time(), solver.stepCount());
+            staged.keep();
+            spdlog::warn("simulate: {} at t = {} s (step {}); checkpoint written to {}. Continue with:\n  {}",
+                         gStopSignal ? "interrupted" : "stopped (--stop-at)", solver.time(), solver.stepCount(),
+                         (dir / checkpointName).string(), o.commandLine);
+            return kInterrupted;
+        }
+        // 4. Last snapshot and probe row at the end time, summary, rename.
+        if (series.snapshots().back().step != solver.stepCount())
+            writeSnapshot(solver.time(), solver.stepCount());
+        if (probeSince != solver.time()) writeProbe(last, false);
+        writeCheckpoint();
+        if (hazard) hazard->write(dir);
+    } catch (...) {
+        progress.finish(solver.time(), solver.stepCount());
+        if (solver.stepCount() > 0 && fs::exists(dir / checkpointName)) {
+            staged.keep();
+            spdlog::error("simulate: failed at t = {} s; the partial output and its last checkpoint are kept in {}",
+                          solver.time(), dir.string());
+        }
+        throw;
+    }
+    progress.finish(solver.time(), solver.stepCount());
+
+    const double massEnd = totalMass(solver.particles());
+    const solver::OutflowTally &outSlurry = run->slurryOutflow(), &outDebris = run->debrisOutflow();
+    double grainMassEnd = 0.0;
+    for (double m : grains.m) grainMassEnd += m;
+    nlohmann::json summary = {
+        {"case", {{"file", cf.file().string()}, {"name", cf.string("case.name")}}},
+        {"particles", solver.particles().size()},
+        {"dimension", sc.config.dim},
+        {"particle_spacing_m", sc.config.particle_spacing},
+        {"smoothing_length_m", solver.kernel().h()},
+        {"velocity_scale_m_s", sc.velocityScale},
+        {"max_speed_m_s", maxSpeed},
+        {"max_speed_time_s", maxSpeedAt},
+        {"max_mach", maxSpeed / c0Min},
+        {"end_time_s", solver.time()},
+        {"stopped_at_rest", atRest},
+        {"steps", solver.stepCount()},
+        {"mean_step_s", solver.stepCount() > 0 ? solver.time() / double(solver.stepCount()) : 0.0},
+        {"snapshots", series.snapshots().size()},
+        {"threads", omp_get_max_threads()},
+        {"wall_seconds_this_process", progress.elapsedSeconds()},
+        {"steps_per_second", progress.stepsPerSecond(solver.stepCount())},
+        {"particle_steps_per_second", progress.stepsPerSecond(solver.stepCount()) * double(solver.particles().size())},
+        {"pair_interactions_last_step", solver.lastPairCount()},
+        {"mass_kg", massEnd},
+        // In the run plus what left it, against what was released (0 to rounding).
+        {"mass_change_relative", mass0 > 0 ? (massEnd + outSlurry.mass - mass0) / mass0 : 0.0},
+        {"parts", solver.partNames()},
+        {"dem_grains", grains.size()},
+        {"outflow",
+         {{"rule", !outflow ? std::string("none")
+                            : fmt::format("removed when {}", fmt::join(outflowRuleText(sc.outflow), " or "))},
+          {"slurry", {{"released_kg", mass0}, {"in_model_kg", massEnd}, {"outflow_kg", outSlurry.mass},
+                      {"outflow_m3", outSlurry.volume}, {"outflow_particles", outSlurry.count},
+                      {"particles_in_model", solver.particles().size()}}},
+          {"debris", {{"released_kg", grainMass}, {"in_model_kg", grainMassEnd}, {"outflow_kg", outDebris.mass},
+                      {"outflow_solid_m3", outDebris.volume}, {"outflow_grains", outDebris.count},
+                      {"grains_in_model", grains.size()}}}}},
+        {"dem_substeps", run->dem().substepCount()},
+        {"phase_seconds", {{"sph", run->phaseTimes().sph}, {"dem", run->phaseTimes().dem},
+                           {"coupling", run->phaseTimes().coupling}}},
+    };
+    if (sc.terrain) {
+        std::size_t grains = 0;
+        for (const auto& g : sc.terrain->sediments) grains += g.centres.size();
+        summary["scenario"] = o.scenario;
+        summary["removed_structures"] = sc.terrain->removedStructures;
+        summary["local_origin"] = {{"x_m", sc.terrain->originX},
+                                   {"y_m", sc.terrain->originY},
+                                   {"crs", sc.terrain->crsName},
+                                   {"meaning", "positions are local: x_crs = x + x_m, y_crs = y + y_m, z unchanged"}};
+        summary["hazard_maps"] = HazardMaxima::fileNames();
+        summary["grains"] = {{"seeded", grains},
+                             {"simulated", hasGrains},
+                             {"note", hasGrains ? "seeded in the sediment zones (grains.h5) and simulated (grains.xdmf)"
+                                                : "seeded and written to grains.h5 for inspection only: the case has no "
+                                                  "[[grain_material]]"}};
+    }
+    std::ofstream(dir / "summary.json") << summary.dump(2) << '\n';
+    staged.commit();
+    spdlog::info("simulate: done, t = {} s in {} steps ({:.0f} steps/s); {} snapshots in {}", solver.time(),
+                 solver.stepCount(), progress.stepsPerSecond(solver.stepCount()), series.snapshots().size(),
+                 (o.outDir / stage).string());
+    return 0;
+}
+
+}  // namespace sabo
