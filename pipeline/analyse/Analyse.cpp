@@ -2,7 +2,7 @@
 //   1. read the settings and field observations from the case file (AnalyseParameters);
 //   2. read build-terrain's DEM, hillshade and zones from DIR/terrain;
 //   3. analyse the chosen run (DIR/simulate or DIR/simulate-NAME), and every other
-//      finished scenario in DIR for the comparison (analysis/RunAnalysis);
+//      finished scenario in DIR for the comparison (RunAnalysis);
 //   4. write rasters, tables, figures, report.md and summary.json into
 //      DIR/analyse.partial and rename it to DIR/analyse.
 #include "pipeline/analyse/Analyse.hpp"

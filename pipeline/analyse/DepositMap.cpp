@@ -34,8 +34,8 @@ constexpr Rgb kErosion{0.13, 0.40, 0.67};
 
 }  // namespace
 
-PreviewLayout depositMapLayout(const DepositMapInput& in) {
-    PreviewLayout l;
+draw::MapLayout depositMapLayout(const DepositMapInput& in) {
+    draw::MapLayout l;
     const GridSpec& g = in.depth->grid();
     for (const Zone& z : in.zones->zones)
         if (z.role != ZoneRole::Monitor)
@@ -88,7 +88,7 @@ void drawDeposit(cairo_t* cr, const Heightfield& d, double top, const MapView& v
     cairo_restore(cr);
 }
 
-void drawColourBar(cairo_t* cr, const PreviewLayout& l, double top, const DepositMapInput& in) {
+void drawColourBar(cairo_t* cr, const draw::MapLayout& l, double top, const DepositMapInput& in) {
     const double x = l.panelLeft, y = l.mapTop + 120, w = 26, h = 240;
     text(cr, in.legend, x, y - 14, 15, kInk, true);
     for (int k = 0; k < 100; ++k) {
@@ -111,7 +111,7 @@ void drawColourBar(cairo_t* cr, const PreviewLayout& l, double top, const Deposi
 
 void renderDepositMap(const DepositMapInput& in, const std::filesystem::path& pngPath) {
     if (!in.hillshade || !in.depth || !in.zones) throw std::invalid_argument("renderDepositMap: missing input");
-    const PreviewLayout l = depositMapLayout(in);
+    const draw::MapLayout l = depositMapLayout(in);
     const Canvas canvas = whiteCanvas(l);
     cairo_t* cr = canvas.cr();
     noDataBackground(cr, l);

@@ -4,7 +4,7 @@
 // and structures, frame, north arrow, scale bar and a colour bar. The map shows the
 // zones' extent with a margin, not the whole DEM, so the deposit is legible. The same
 // drawing shows a hazard map (maximum flow depth) with another legend.
-#include "pipeline/build_terrain/Preview.hpp"
+#include "pipeline/draw/MapLayout.hpp"
 #include "terrain/Heightfield.hpp"
 #include "terrain/Zones.hpp"
 
@@ -24,7 +24,7 @@ struct DepositMapInput {
 
 // The map frame: the zones (monitors aside) and every cell with |depth| >= 0.01 m,
 // grown by a 40 m margin; about 1,100 px wide.
-PreviewLayout depositMapLayout(const DepositMapInput& in);
+draw::MapLayout depositMapLayout(const DepositMapInput& in);
 
 // Written under a temporary name and renamed; throws std::runtime_error when cairo fails.
 void renderDepositMap(const DepositMapInput& in, const std::filesystem::path& pngPath);

@@ -9,7 +9,7 @@
 // Speed and pressure count only where the depth reaches `minDepth`, so a lone splash
 // does not set a cell's maximum. Snapshots sample the run at output_interval: a peak
 // between two of them is missed: the maps simulate writes itself at every probe row
-// (pipeline/HazardMaxima.hpp; speed and pressure there are the fastest particle's) are
+// (simulate/HazardMaxima.hpp; speed and pressure there are the fastest particle's) are
 // preferred when the run has them.
 #include "pipeline/analyse/SimulateRun.hpp"
 #include "terrain/Heightfield.hpp"

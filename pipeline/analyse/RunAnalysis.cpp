@@ -1,7 +1,7 @@
 #include "pipeline/analyse/RunAnalysis.hpp"
 
-#include "pipeline/simulate/HazardMaxima.hpp"
 #include "pipeline/measures/Erosion.hpp"
+#include "pipeline/measures/RunFiles.hpp"
 #include "pipeline/analyse/RunHistories.hpp"
 #include "core/Error.hpp"
 #include "terrain/Raster.hpp"
@@ -80,7 +80,7 @@ MassBalance massBalance(const Heightfield& dem, const std::vector<const Zone*>& 
 
 void readSimulateMaxima(const SimulateRun& run, const Heightfield& dem, double minDepth, RunAnalysis& a) {
     std::vector<std::string> used;
-    const auto& names = HazardMaxima::fileNames();  // depth, speed, pressure
+    const auto& names = hazardMapFiles();  // depth, speed, pressure
     Heightfield* maps[] = {&a.hazards.maxDepth, &a.hazards.maxSpeed, &a.hazards.maxPressure};
     for (std::size_t k = 0; k < names.size(); ++k) {
         const std::string& file = names[k];
@@ -220,8 +220,8 @@ RunAnalysis analyseRun(const TerrainData& terrain, const SimulateRun& run, const
         a.entrainment.grainsMovedSolid = movedGrains(seeded, grainsEnd, endIndex, a.entrainment);
     }
 
-    if (run.probes.has("grains_left_sediment") && run.probes.rows() > 0)
-        a.entrainment.grainsLeftProbe = run.probes.column("grains_left_sediment").back();
+    if (run.probes.has(kGrainsLeftColumn) && run.probes.rows() > 0)
+        a.entrainment.grainsLeftProbe = run.probes.column(kGrainsLeftColumn).back();
     a.monitors = histories.monitors(run.probes);
     a.front = histories.front(run.probes);
     a.forces = forceHistories(run);

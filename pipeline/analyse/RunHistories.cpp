@@ -1,5 +1,6 @@
 #include "pipeline/analyse/RunHistories.hpp"
 
+#include "pipeline/measures/RunFiles.hpp"
 #include "core/Error.hpp"
 
 #include <fmt/format.h>
@@ -78,7 +79,7 @@ std::vector<MonitorHistory> SnapshotHistories::monitors(const ProbeTable& probes
     for (const auto& m : monitors_) {
         MonitorHistory h;
         h.name = m.name;
-        if (const auto col = m.name + "_flow_depth_m"; probes.has(col)) {
+        if (const auto col = flowDepthColumn(m.name); probes.has(col)) {
             h.flowTime = probes.time();
             h.flowDepth = probes.column(col);
             h.flowSource = "probes.csv";
@@ -86,7 +87,7 @@ std::vector<MonitorHistory> SnapshotHistories::monitors(const ProbeTable& probes
             for (const auto& x : m.samples) h.flowTime.push_back(x.time), h.flowDepth.push_back(x.flowDepth);
             h.flowSource = "snapshots";
         }
-        if (const auto col = m.name + "_erosion_depth_m"; probes.has(col)) {
+        if (const auto col = erosionDepthColumn(m.name); probes.has(col)) {
             h.erosionTime = probes.time();
             h.erosionDepth = probes.column(col);
             h.erosionSource = "probes.csv";
@@ -108,9 +109,9 @@ std::optional<FrontResult> SnapshotHistories::front(const ProbeTable& probes) co
     if (!thalweg_) return std::nullopt;
     FrontResult r;
     std::vector<double> t, c;
-    const bool fromProbes = probes.has("front_chainage_m");
+    const bool fromProbes = probes.has(kFrontChainageColumn);
     const auto& times = fromProbes ? probes.time() : times_;
-    const auto& fronts = fromProbes ? probes.column("front_chainage_m") : fronts_;
+    const auto& fronts = fromProbes ? probes.column(kFrontChainageColumn) : fronts_;
     r.source = fromProbes ? "probes.csv" : "snapshots";
     for (std::size_t k = 0; k < times.size(); ++k)
         if (!std::isnan(fronts[k]) && (t.empty() || times[k] > t.back())) t.push_back(times[k]), c.push_back(fronts[k]);

@@ -1,5 +1,6 @@
 #include "pipeline/analyse/SimulateRun.hpp"
 
+#include "pipeline/measures/RunFiles.hpp"
 #include "solver/io/GrainSnapshot.hpp"
 #include "solver/io/Hdf5.hpp"
 #include "solver/io/Snapshot.hpp"
@@ -34,8 +35,6 @@ double Frame::totalMass() const {
 }
 
 namespace {
-
-std::string stageName(const std::string& scenario) { return scenario.empty() ? "simulate" : "simulate-" + scenario; }
 
 // snapshots/<prefix>_NNNNNN.h5, sorted by index; throws when the indices have gaps
 // (a snapshot deleted by hand would shift every later time).
@@ -110,7 +109,7 @@ Frame SimulateRun::grains(std::size_t index) const {
 SimulateRun openSimulateRun(const fs::path& outDir, const std::string& scenario, const std::string& caseFile) {
     SimulateRun r;
     r.scenario = scenario;
-    r.dir = outDir / stageName(scenario);
+    r.dir = outDir / simulateStageName(scenario);
     const std::string make = fmt::format("`pipeline simulate --case {} --out {}{}`", caseFile, outDir.string(),
                                          scenario.empty() ? "" : " --scenario " + scenario);
     if (!fs::is_directory(r.dir)) {
@@ -143,7 +142,7 @@ SimulateRun openSimulateRun(const fs::path& outDir, const std::string& scenario,
                                      (r.dir / "snapshots").string(), r.grainSnapshots.size(),
                                      r.particleSnapshots.size()));
     if (fs::is_regular_file(r.dir / "grains.h5")) r.seededGrains = r.dir / "grains.h5";
-    r.probes = ProbeTable::read(r.dir / "probes.csv");
+    r.probes = ProbeTable::read(r.dir / kProbesFile);
     return r;
 }
 

@@ -2,7 +2,7 @@
 
 #include "mesh/SurfaceMesh.hpp"
 #include "pipeline/case/OutputDir.hpp"
-#include "pipeline/simulate/SimulateSetup.hpp"
+#include "pipeline/rigid/RigidParts.hpp"
 #include "core/Error.hpp"
 
 #include <fmt/format.h>
@@ -14,14 +14,14 @@
 namespace sabo {
 
 void buildRigidMeshes(const CaseFile& cf, const std::filesystem::path& outDir) {
-    const SimulationCase sc = readSimulationCase(cf);
-    if (sc.rigids.empty())
+    const std::vector<RigidPart> rigids = readRigidParts(cf);
+    if (rigids.empty())
         throw InputError(fmt::format("{}: no [terrain] table and no [[rigid]] parts: nothing for build-terrain to build",
                                      cf.file().string()));
     StagedOutput staged(outDir, {"mesh"});
     mesh::SurfaceMesh all;
     nlohmann::json parts = nlohmann::json::array();
-    for (const RigidPart& r : sc.rigids) {
+    for (const RigidPart& r : rigids) {
         const solver::TriangleSurface& s = r.surface;
         mesh::SurfaceMesh m;
         std::vector<int> index;

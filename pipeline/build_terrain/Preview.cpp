@@ -26,7 +26,7 @@ constexpr double kTitleHeight = 78, kLeftMargin = 86, kBottomMargin = 56, kGap =
 constexpr double kPanelWidth = 340, kRightMargin = 20, kMaxMapHeight = 1300;
 constexpr double kEntryHeight = 50;  // one legend entry
 
-void drawTitle(cairo_t* cr, const PreviewInput& in, const PreviewLayout& l) {
+void drawTitle(cairo_t* cr, const PreviewInput& in, const draw::MapLayout& l) {
     text(cr, in.title.empty() ? std::string("Terrain and zones") : in.title, l.mapLeft, 36, 24, kInk, true);
     const Heightfield& dem = *in.dem;
     std::string sub = fmt::format("{} ({})   ·   DEM {:g} m cells, {} × {}", dem.crs().label(),
@@ -109,7 +109,7 @@ void swatch(cairo_t* cr, const Zone& z, const ZoneSet& zones, double x, double y
     }
 }
 
-void drawPanel(cairo_t* cr, const PreviewInput& in, const PreviewLayout& l) {
+void drawPanel(cairo_t* cr, const PreviewInput& in, const draw::MapLayout& l) {
     const double x = l.panelLeft;
     double y = l.mapTop;
     northArrow(cr, x + 30, y);
@@ -143,7 +143,7 @@ void drawPanel(cairo_t* cr, const PreviewInput& in, const PreviewLayout& l) {
         }
     }
     {  // the nodata hatching, as on the map
-        PreviewLayout box;
+        draw::MapLayout box;
         box.mapLeft = x + 2;
         box.mapTop = y + 2;
         box.mapWidth = 32;
@@ -176,9 +176,9 @@ void check(const PreviewInput& in) {
 
 }  // namespace
 
-PreviewLayout previewLayout(const PreviewInput& in) {
+draw::MapLayout previewLayout(const PreviewInput& in) {
     check(in);
-    PreviewLayout l;
+    draw::MapLayout l;
     const GridSpec& g = in.dem->grid();
     l.world.add({g.xmin, g.ymin()});
     l.world.add({g.xmax(), g.ymax});
@@ -198,7 +198,7 @@ PreviewLayout previewLayout(const PreviewInput& in) {
 }
 
 void renderPreview(const PreviewInput& in, const std::filesystem::path& pngPath) {
-    const PreviewLayout l = previewLayout(in);
+    const draw::MapLayout l = previewLayout(in);
     const Canvas canvas = whiteCanvas(l);
     cairo_t* cr = canvas.cr();
     noDataBackground(cr, l);

@@ -3,6 +3,7 @@
 // case is set up right — hillshaded terrain with contours, every zone and structure in
 // its role's colour with its name, a legend with the key attributes (volumes, porosity,
 // heights, bed slopes), a scale bar, a north arrow, coordinate ticks and the CRS.
+#include "pipeline/draw/MapLayout.hpp"
 #include "terrain/Contours.hpp"
 #include "terrain/Geometry.hpp"
 #include "terrain/Heightfield.hpp"
@@ -23,19 +24,9 @@ struct PreviewInput {
     double contourInterval = 0;  // m; every 5th contour is an index contour
 };
 
-// Where things go in the picture. The map frame shows `world` (the DEM's extent joined
-// with the zones' bounds, so a zone hanging off the DEM is visible) north-up at `scale`
-// px per CRS unit: pixel x = mapLeft + (x - world.xmin) * scale,
-//                 pixel y = mapTop + (world.ymax - y) * scale.
-struct PreviewLayout {
-    int width = 0, height = 0;  // image size (px)
-    double mapLeft = 0, mapTop = 0, mapWidth = 0, mapHeight = 0;  // map frame (px)
-    double panelLeft = 0;       // legend panel to the right of the map
-    BoundingBox world;
-    double scale = 1;
-};
-
-PreviewLayout previewLayout(const PreviewInput& in);
+// Where things go in the picture: the map frame shows the DEM's extent joined with the
+// zones' bounds (so a zone hanging off the DEM is visible), the legend panel is on its right.
+draw::MapLayout previewLayout(const PreviewInput& in);
 
 // Renders with cairo to `pngPath` (about 1600 px wide), written under a temporary name
 // and renamed at the end. Throws std::invalid_argument for a missing DEM/hillshade or a

@@ -84,6 +84,12 @@ private:
     std::set<std::string> tables_;  // top-level tables (and keys) present
 };
 
+// For the rules the schema cannot express, checked by the stage that reads the key:
+// throws InputError "<file>: <key> = <value>: <what>".
+[[noreturn]] void bad(const CaseFile& cf, const std::string& key, const std::string& value, const std::string& what);
+// Throws InputError "<file>: required key '<key>' is missing (<why>)" unless the file sets `key`.
+void requireKey(const CaseFile& cf, const std::string& key, const std::string& why);
+
 // Markdown table of a schema (the README's case-file reference).
 std::string schemaMarkdown(const std::vector<ParamSpec>& schema);
 

@@ -45,7 +45,7 @@ void text(cairo_t* cr, const std::string& s, double x, double y, double size, Rg
     cairo_fill(cr);
 }
 
-Canvas whiteCanvas(const PreviewLayout& l) {
+Canvas whiteCanvas(const MapLayout& l) {
     Surface surface(cairo_image_surface_create(CAIRO_FORMAT_ARGB32, l.width, l.height));
     Context ctx(cairo_create(surface.get()));
     cairo_set_source_rgb(ctx.get(), 1, 1, 1);

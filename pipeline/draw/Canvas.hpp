@@ -1,7 +1,7 @@
 #pragma once
 // Drawing on a cairo canvas: colours, RAII for cairo objects, text, and the map frame's
 // world-to-pixel transform. Shared by the preview and the analysis maps.
-#include "pipeline/build_terrain/Preview.hpp"
+#include "pipeline/draw/MapLayout.hpp"
 
 #include <cairo.h>
 
@@ -34,7 +34,7 @@ struct Canvas {
     Context context;
     cairo_t* cr() const { return context.get(); }
 };
-Canvas whiteCanvas(const PreviewLayout& layout);
+Canvas whiteCanvas(const MapLayout& layout);
 // Writes the canvas to `pngPath` under a temporary name, renamed at the end. Throws
 // std::runtime_error naming the file when drawing or writing failed.
 void writePng(const Canvas& canvas, const std::filesystem::path& pngPath);
@@ -56,7 +56,7 @@ void text(cairo_t* cr, const std::string& s, double x, double y, double size, Rg
 // World (CRS) coordinates to pixels of a layout's map frame, north up.
 class MapView {
 public:
-    MapView(cairo_t* cr, const PreviewLayout& layout) : cr_(cr), l_(layout) {}
+    MapView(cairo_t* cr, const MapLayout& layout) : cr_(cr), l_(layout) {}
     Vec2 px(Vec2 w) const {
         return {l_.mapLeft + (w.x - l_.world.xmin) * l_.scale, l_.mapTop + (l_.world.ymax - w.y) * l_.scale};
     }
@@ -77,7 +77,7 @@ public:
 
 private:
     cairo_t* cr_;
-    const PreviewLayout& l_;
+    const MapLayout& l_;
 };
 
 }  // namespace sabo::draw

@@ -7,7 +7,7 @@
 
 namespace sabo::draw {
 
-void drawFrame(cairo_t* cr, const PreviewLayout& l) {
+void drawFrame(cairo_t* cr, const MapLayout& l) {
     cairo_new_path(cr);
     cairo_rectangle(cr, l.mapLeft, l.mapTop, l.mapWidth, l.mapHeight);
     setColour(cr, kInk);
@@ -78,7 +78,7 @@ void scaleBar(cairo_t* cr, double left, double top, double maxWidth, double scal
     text(cr, "m", left + parts * w + 12, top + 9, 12, kInk);
 }
 
-void noDataBackground(cairo_t* cr, const PreviewLayout& l) {
+void noDataBackground(cairo_t* cr, const MapLayout& l) {
     cairo_save(cr);
     cairo_rectangle(cr, l.mapLeft, l.mapTop, l.mapWidth, l.mapHeight);
     cairo_clip_preserve(cr);

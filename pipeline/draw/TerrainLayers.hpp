@@ -1,6 +1,8 @@
 #pragma once
 // Terrain layers of a map: hillshade and contours.
 #include "pipeline/draw/Canvas.hpp"
+#include "terrain/Contours.hpp"
+#include "terrain/Heightfield.hpp"
 
 namespace sabo::draw {
 

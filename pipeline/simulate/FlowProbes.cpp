@@ -2,6 +2,7 @@
 
 #include "pipeline/measures/Erosion.hpp"
 #include "pipeline/measures/FrontTracker.hpp"
+#include "pipeline/measures/RunFiles.hpp"
 
 #include <cmath>
 #include <stdexcept>
@@ -53,11 +54,11 @@ FlowProbes::FlowProbes(const TerrainRun& run, double monitorRadius, bool grainsS
 
 std::vector<std::string> FlowProbes::columns() const {
     std::vector<std::string> c = {"max_speed_m_s"};
-    if (thalweg_) c.push_back("front_chainage_m");
-    for (const auto& m : monitors_) c.push_back(m.at.name + "_flow_depth_m");
+    if (thalweg_) c.push_back(kFrontChainageColumn);
+    for (const auto& m : monitors_) c.push_back(flowDepthColumn(m.at.name));
     if (grains_) {
-        for (const auto& m : monitors_) c.push_back(m.at.name + "_erosion_depth_m");
-        c.push_back("grains_left_sediment");
+        for (const auto& m : monitors_) c.push_back(erosionDepthColumn(m.at.name));
+        c.push_back(kGrainsLeftColumn);
     }
     return c;
 }

@@ -1,6 +1,7 @@
 #include "pipeline/simulate/HazardMaxima.hpp"
 
 #include "pipeline/measures/Deposition.hpp"
+#include "pipeline/measures/RunFiles.hpp"
 #include "terrain/Raster.hpp"
 
 #include <algorithm>
@@ -51,13 +52,8 @@ void HazardMaxima::sample(const solver::Particles& p, const std::vector<double>&
     }
 }
 
-const std::vector<std::string>& HazardMaxima::fileNames() {
-    static const std::vector<std::string> names = {"max_flow_depth.tif", "max_speed.tif", "max_pressure.tif"};
-    return names;
-}
-
 void HazardMaxima::write(const std::filesystem::path& dir) const {
-    const auto& names = fileNames();
+    const auto& names = hazardMapFiles();
     const std::map<std::string, std::string> meta = {{"SABO_SAMPLING", "maximum over the probes.csv rows"}};
     writeGeoTiff(depth_, dir / names[0], {"maximum slurry flow depth (m), volume per area", "m", meta});
     writeGeoTiff(speed_, dir / names[1], {"maximum flow speed (m/s)", "m/s", meta});

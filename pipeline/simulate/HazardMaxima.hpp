@@ -7,7 +7,7 @@
 //
 // Flow depth is the slurry's volume per area (each particle's volume, Solver::
 // particleVolumes(), shared among the four surrounding cell centres, as the deposit in
-// analysis/Deposition.hpp), so a uniform layer of particles gives its thickness, not the
+// measures/Deposition.hpp), so a uniform layer of particles gives its thickness, not the
 // height of its highest particle. Speed and pressure are the largest of the particles
 // whose plan position falls in the cell; the pressure's density is mass / that volume.
 #include "solver/core/Particles.hpp"
@@ -33,9 +33,8 @@ public:
     const Heightfield& maxSpeed() const { return speed_; }      // m/s
     const Heightfield& maxPressure() const { return pressure_; }  // Pa
 
-    // max_flow_depth.tif, max_speed.tif, max_pressure.tif in `dir`.
+    // hazardMapFiles() (measures/RunFiles.hpp) in `dir`.
     void write(const std::filesystem::path& dir) const;
-    static const std::vector<std::string>& fileNames();
 
     // The three maps as one flat array, for checkpoints; restore() throws
     // std::runtime_error if the array does not fit this DEM.

@@ -26,6 +26,7 @@
 #include <spdlog/spdlog.h>
 
 #include "pipeline/case/OutputDir.hpp"
+#include "pipeline/measures/RunFiles.hpp"
 #include "pipeline/simulate/SimulateProgress.hpp"
 #include "pipeline/simulate/SimulateSetup.hpp"
 #include "pipeline/simulate/TerrainSimulate.hpp"
@@ -287,12 +288,12 @@ int simulate(const CaseFile& cf, const SimulateOptions& o) {
         }
         series.resumeAfter(static_cast<std::size_t>(sched.at(3)));
         if (grainSeries) grainSeries->resumeAfter(static_cast<std::size_t>(sched.at(3)));
-        probes = std::make_unique<io::ProbeFile>(dir / "probes.csv", solver.partNames(), c.state.step, flowColumns);
+        probes = std::make_unique<io::ProbeFile>(dir / kProbesFile, solver.partNames(), c.state.step, flowColumns);
         spdlog::info("simulate: resuming {} at t = {} s, step {} ({} snapshots so far)", resumeFrom.string(),
                      solver.time(), solver.stepCount(), series.snapshots().size());
     } else {
         run->initialize();
-        probes = std::make_unique<io::ProbeFile>(dir / "probes.csv", solver.partNames(), -1, flowColumns);
+        probes = std::make_unique<io::ProbeFile>(dir / kProbesFile, solver.partNames(), -1, flowColumns);
         const solver::StepInfo start{0, 0.0, 0.0, solver::StepCriterion::Cfl};
         writeProbe(start, true);
         probeRows.advance(0.0);
@@ -430,7 +431,7 @@ int simulate(const CaseFile& cf, const SimulateOptions& o) {
                                    {"y_m", sc.terrain->originY},
                                    {"crs", sc.terrain->crsName},
                                    {"meaning", "positions are local: x_crs = x + x_m, y_crs = y + y_m, z unchanged"}};
-        summary["hazard_maps"] = HazardMaxima::fileNames();
+        summary["hazard_maps"] = hazardMapFiles();
         summary["grains"] = {{"seeded", grains},
                              {"simulated", hasGrains},
                              {"note", hasGrains ? "seeded in the sediment zones (grains.h5) and simulated (grains.xdmf)"

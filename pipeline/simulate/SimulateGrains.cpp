@@ -127,10 +127,6 @@ Vec3 vec(const CaseFile& cf, const std::string& key) {
     return {v[0], v[1], v[2]};
 }
 
-[[noreturn]] void bad(const CaseFile& cf, const std::string& key, const std::string& value, const std::string& what) {
-    throw InputError(fmt::format("{} = {}: {}", cf.where(key), value, what));
-}
-
 dem::DemParams contactControls(const CaseFile& cf, const std::string& k) {
     dem::DemParams p;
     p.normk = cf.has(k + "stiffness") ? -cf.number(k + "stiffness") : cf.number(k + "normk");

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "pipeline/case/CaseFile.hpp"
+#include "pipeline/rigid/RigidParts.hpp"
 #include "pipeline/simulate/SimulateGrains.hpp"
 #include "solver/Solver.hpp"
 #include "terrain/Geometry.hpp"
@@ -27,16 +28,6 @@ struct FluidBlock {
     int material = 0;
     solver::Vec3 lo, hi, velocity;
     bool hydrostatic = true;
-};
-
-struct RigidPart {
-    std::string key;  // "rigid[0]"
-    std::string name, type;
-    solver::TriangleSurface surface;
-    // Where particles must not start, beyond the L0/2 clearance near the surface (deep
-    // inside a closed box or cylinder, outside an open tank); empty for meshes.
-    std::function<bool(const solver::Vec3&)> forbidden;
-    bool clipsBlocks = false;  // a drum: fluid and grain blocks keep only what lies inside it
 };
 
 // Particles seeded by a terrain case (the source zone's slurry), local coordinates.

@@ -35,10 +35,6 @@ std::vector<std::string> scenarioOverrides(const CaseFile& cf, const std::string
     return cf.strings(fmt::format("scenario[{}].set", findScenario(cf, name)));
 }
 
-std::string simulateStageName(const std::string& scenario) {
-    return scenario.empty() ? "simulate" : "simulate-" + scenario;
-}
-
 void readTerrainCase(const CaseFile& cf, const SimulationInputs& in, SimulationCase& sc) {
     const std::string file = cf.file().string();
     for (const char* unused : {"fluid", "rigid"})

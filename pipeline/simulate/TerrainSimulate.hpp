@@ -28,8 +28,6 @@ bool isTerrainCase(const CaseFile& cf);  // has a [terrain] table
 std::size_t findScenario(const CaseFile& cf, const std::string& name);
 // The scenario's `set` overrides ("key=value"); empty for name "".
 std::vector<std::string> scenarioOverrides(const CaseFile& cf, const std::string& name);
-// Output stage name: "simulate" or "simulate-NAME".
-std::string simulateStageName(const std::string& scenario);
 
 // Loads build-terrain's outputs from in.buildDir (InputError with the command to run
 // when they are missing), applies the scenario's remove_structures, and fills sc.rigids

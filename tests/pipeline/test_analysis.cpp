@@ -207,7 +207,7 @@ TEST_CASE("the deposit map frames the zones and the deposit with a 40 m margin",
     mp.point = {390, 10};  // monitors do not widen the frame
     zones.zones.push_back(mp);
     DepositMapInput in{&dem, &depth, &zones, "t", "s"};
-    const PreviewLayout l = depositMapLayout(in);
+    const draw::MapLayout l = depositMapLayout(in);
     CHECK(l.world.xmin == Approx(60));
     CHECK(l.world.ymin == Approx(60));
     CHECK(l.world.xmax == Approx(309.5 + 40));

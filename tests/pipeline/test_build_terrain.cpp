@@ -306,3 +306,25 @@ TEST_CASE("build-terrain on a generic case writes its rigid parts as MSH 4.1", "
     CHECK(std::abs(m.enclosedVolume(block)) == Approx(0.12 * 0.12 * 0.45).epsilon(1e-9));
     CHECK(fs::is_regular_file(out / "mesh" / "summary.json"));
 }
+
+TEST_CASE("build-terrain reads only the rigid parts of a generic case, not its simulation", "[build-terrain][generic]") {
+    // No [[material]], [[fluid]] or simulate.end_time: simulate would reject this case, but
+    // its walls need only [[rigid]], simulate.dimension and simulate.particle_spacing.
+    ScratchDir dir("bt-rigid-only");
+    const std::string tank = "[[rigid]]\nname = \"tank\"\ntype = \"open_tank\"\nmin = [0, 0, 0]\nmax = [1, 0, 0.5]\n";
+    const auto file = dir / "case.toml";
+    std::ofstream(file) << "[simulate]\ndimension = 2\nparticle_spacing = 0.01\n\n" << tank;
+    const auto run = buildTerrain(file, dir / "out");
+    INFO(run.output);
+    REQUIRE(run.exitCode == 0);
+    const auto m = mesh::readMsh(dir / "out" / "mesh" / "rigid.msh");
+    const int floor = m.partIndex("tank.floor");
+    REQUIRE(floor >= 0);
+    CHECK(m.area(floor) == Approx(1.0 * 2 * 0.01).epsilon(1e-9));  // 2D: the walls span y in [-L0, L0]
+
+    const auto noSpacing = dir / "no-spacing.toml";
+    std::ofstream(noSpacing) << "[simulate]\ndimension = 2\n\n" << tank;
+    const auto bad = buildTerrain(noSpacing, dir / "out2");
+    CHECK(bad.exitCode == 2);
+    CHECK_THAT(bad.output, Catch::Contains("simulate.particle_spacing"));
+}

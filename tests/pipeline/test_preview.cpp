@@ -49,7 +49,7 @@ bool grey(Rgb8 c) { return std::abs(c.r - c.g) <= 2 && std::abs(c.g - c.b) <= 2;
 std::string show(Rgb8 c) { return fmt::format("rgb({}, {}, {})", c.r, c.g, c.b); }
 
 // The test's own north-up map transform from the frame the layout reports.
-Vec2 pixel(const PreviewLayout& l, double x, double y) {
+Vec2 pixel(const draw::MapLayout& l, double x, double y) {
     const double sx = l.mapWidth / l.world.width(), sy = l.mapHeight / l.world.height();
     return {l.mapLeft + (x - l.world.xmin) * sx, l.mapTop + (l.world.ymax - y) * sy};
 }
@@ -100,7 +100,7 @@ TEST_CASE("preview draws the source where it is and the hillshade north-up", "[p
     renderPreview(in, dir / "preview.png");
     CHECK_FALSE(std::filesystem::exists(dir / "preview.partial.png"));
 
-    const PreviewLayout l = previewLayout(in);
+    const draw::MapLayout l = previewLayout(in);
     const Png png(dir / "preview.png");
     REQUIRE(png.ok());
     CHECK(png.width() == 1600);
@@ -166,7 +166,7 @@ TEST_CASE("preview of the Yohutagawa case puts MP and the check dam on their spo
     if (const char* keep = std::getenv("SABO_KEEP_PREVIEW"))  // to look at it: a path to copy to
         std::filesystem::copy_file(png, keep, std::filesystem::copy_options::overwrite_existing);
 
-    const PreviewLayout l = previewLayout(in);
+    const draw::MapLayout l = previewLayout(in);
     const Png image(png);
     REQUIRE(image.ok());
     CHECK(image.width() == l.width);

@@ -13,6 +13,7 @@
 #include "solver/io/Snapshot.hpp"
 #include "terrain/Raster.hpp"
 #include "pipeline/measures/Erosion.hpp"
+#include "pipeline/measures/RunFiles.hpp"
 
 #include "PipelineRun.hpp"
 #include "SyntheticCase.hpp"
@@ -255,7 +256,7 @@ TEST_CASE("simulate runs the slurry of a terrain case over build-terrain's walls
             return std::string(std::istreambuf_iterator<char>(in), {});
         };
         CHECK(bytes(out / "simulate-no_dam" / "probes.csv") == bytes(whole / "probes.csv"));
-        for (const std::string& name : HazardMaxima::fileNames()) {
+        for (const std::string& name : hazardMapFiles()) {
             const Heightfield a = readRaster(out / "simulate-no_dam" / name), b = readRaster(whole / name);
             REQUIRE(a.values().size() == b.values().size());
             CHECK(std::memcmp(a.values().data(), b.values().data(), a.values().size() * sizeof(float)) == 0);
