@@ -1,6 +1,7 @@
 # sabo: debris-flow pipeline from raw elevation points to an engineering report.
-# One library target per module (sabo::core, sabo::mesh, sabo::solver,
-# sabo::pipeline), the `pipeline` executable, Catch2 tests registered with CTest.
+# One library target per module (sabo::core, sabo::terrain, sabo::mesh, sabo::solver, and
+# per stage and shared library under pipeline/, see pipeline/CMakeLists.txt), the
+# `pipeline` executable, Catch2 tests registered with CTest.
 cmake_minimum_required(VERSION 3.25)
 project(sabo VERSION 0.1.0 LANGUAGES C CXX)
 

@@ -29,6 +29,46 @@ foreach(module terrain mesh solver pipeline)
   endif()
 endforeach()
 
+# The layout's guard (cmake/SaboModule.cmake): a library reaches only the headers of what
+# it links. Each probe is a one-line source including a header its library does not link,
+# compiled with that library's usage requirements (an OBJECT library outside `all`); its
+# test passes only when the compiler reports that very header as not found, so it fails
+# when the include compiles (an include path that opens the repository root again) and
+# when the build fails for another reason. The last probe is the control: a header its
+# library does link, which must build. The probes run ninja in this build tree, one at a
+# time (RESOURCE_LOCK).
+set(layout_probes
+  "simulate|sabo::simulate|pipeline/analyse/Analyse.hpp"
+  "analyse|sabo::analyse|pipeline/simulate/HazardMaxima.hpp"
+  "build_terrain|sabo::build_terrain|pipeline/simulate/SimulateSetup.hpp"
+  "measures|sabo::measures|pipeline/simulate/FlowProbes.hpp"
+  "draw|sabo::draw|pipeline/build_terrain/Preview.hpp"
+  "rigid|sabo::rigid|pipeline/simulate/SimulateSetup.hpp"
+  "solver|sabo::solver|terrain/Heightfield.hpp"
+  "control|sabo::simulate|pipeline/measures/Thalweg.hpp")
+foreach(probe ${layout_probes})
+  string(REPLACE "|" ";" probe "${probe}")
+  list(GET probe 0 name)
+  list(GET probe 1 library)
+  list(GET probe 2 header)
+  set(src ${CMAKE_CURRENT_BINARY_DIR}/layout/${name}.cpp)
+  file(CONFIGURE OUTPUT ${src} CONTENT "#include \"${header}\"\n")
+  add_library(layout_probe_${name} OBJECT EXCLUDE_FROM_ALL ${src})
+  target_link_libraries(layout_probe_${name} PRIVATE ${library})
+  if(name STREQUAL "control")
+    set(test "layout: ${library} includes ${header}")
+  else()
+    set(test "layout: ${library} cannot include ${header}")
+  endif()
+  add_test(NAME ${test} COMMAND ${CMAKE_COMMAND} --build ${PROJECT_BINARY_DIR} --target layout_probe_${name})
+  set_tests_properties(${test} PROPERTIES RESOURCE_LOCK build_tree)
+  if(NOT name STREQUAL "control")
+    string(REPLACE "." "\\." pattern "${header}")
+    # gcc: "fatal error: a/b.hpp: No such file or directory"; clang: "'a/b.hpp' file not found".
+    set_tests_properties(${test} PROPERTIES PASS_REGULAR_EXPRESSION "${pattern}'?:? (No such file|file not found)")
+  endif()
+endforeach()
+
 if(SABO_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
