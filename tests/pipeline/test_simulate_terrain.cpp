@@ -4,15 +4,16 @@
 // terrain mesh, the slurry's centre of mass moves downhill, the local origin and the
 // (not simulated) grains are written, a scenario removes the check dam, and bad inputs
 // exit 2 naming the key.
-#include "pipeline/HazardMaxima.hpp"
-#include "pipeline/SimulateGeometry.hpp"
-#include "pipeline/TerrainCase.hpp"
+#include "pipeline/simulate/HazardMaxima.hpp"
+#include "pipeline/rigid/Surfaces.hpp"
+#include "pipeline/simulate/TerrainCase.hpp"
 #include "solver/fem/RigidSurface.hpp"
 #include "solver/io/Hdf5.hpp"
 #include "solver/io/GrainSnapshot.hpp"
 #include "solver/io/Snapshot.hpp"
 #include "terrain/Raster.hpp"
-#include "pipeline/analysis/Erosion.hpp"
+#include "pipeline/measures/Erosion.hpp"
+#include "pipeline/measures/RunFiles.hpp"
 
 #include "PipelineRun.hpp"
 #include "SyntheticCase.hpp"
@@ -255,7 +256,7 @@ TEST_CASE("simulate runs the slurry of a terrain case over build-terrain's walls
             return std::string(std::istreambuf_iterator<char>(in), {});
         };
         CHECK(bytes(out / "simulate-no_dam" / "probes.csv") == bytes(whole / "probes.csv"));
-        for (const std::string& name : HazardMaxima::fileNames()) {
+        for (const std::string& name : hazardMapFiles()) {
             const Heightfield a = readRaster(out / "simulate-no_dam" / name), b = readRaster(whole / name);
             REQUIRE(a.values().size() == b.values().size());
             CHECK(std::memcmp(a.values().data(), b.values().data(), a.values().size() * sizeof(float)) == 0);
