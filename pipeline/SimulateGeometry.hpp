@@ -1,6 +1,6 @@
 #pragma once
 // Rigid parts of a generic simulate case as solver triangle surfaces, normals pointing to
-// the side where the fluid is (solver/fem/TriangleSurface.hpp): closed boxes and
+// the side where the fluid is (solver/walls/TriangleSurface.hpp): closed boxes and
 // cylinders (fluid outside) and one physical group of a .msh file written by
 // build-terrain (its terrain faces up, its closed structures face outwards, which is
 // the fluid side in both cases). Open tanks are solver::openBox.
@@ -8,7 +8,7 @@
 #include <string>
 
 #include "mesh/SurfaceMesh.hpp"
-#include "solver/fem/TriangleSurface.hpp"
+#include "solver/walls/TriangleSurface.hpp"
 
 namespace sabo {
 

@@ -11,7 +11,7 @@
 #include "pipeline/SimulateGeometry.hpp"
 #include "pipeline/TerrainSimulate.hpp"
 #include "solver/core/ParticleFill.hpp"
-#include "solver/fem/RigidSurface.hpp"
+#include "solver/walls/RigidSurface.hpp"
 #include "solver/sph/Murnaghan.hpp"
 #include "core/Error.hpp"
 

@@ -1,7 +1,7 @@
 #include "pipeline/TerrainCase.hpp"
 
 #include "pipeline/SimulateGeometry.hpp"
-#include "solver/fem/RigidSurface.hpp"
+#include "solver/walls/RigidSurface.hpp"
 #include "core/Error.hpp"
 #include "terrain/Raster.hpp"
 

@@ -7,9 +7,6 @@
 #include <omp.h>
 #include <spdlog/spdlog.h>
 
-#include "solver/coupling/SurfaceContact.hpp"
-#include "solver/coupling/WallFriction.hpp"
-#include "solver/coupling/MirrorWall.hpp"
 #include "solver/sph/ArtificialViscosity.hpp"
 #include "solver/sph/BinghamViscosity.hpp"
 #include "solver/sph/Continuity.hpp"
@@ -20,6 +17,9 @@
 #include "solver/sph/Momentum.hpp"
 #include "solver/sph/Murnaghan.hpp"
 #include "solver/sph/VelocityGradient.hpp"
+#include "solver/walls/MirrorWall.hpp"
+#include "solver/walls/SurfaceContact.hpp"
+#include "solver/walls/WallFriction.hpp"
 #include "core/Error.hpp"
 
 namespace sabo::solver {

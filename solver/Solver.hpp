@@ -24,11 +24,11 @@
 #include "solver/core/Particles.hpp"
 #include "solver/core/SolverConfig.hpp"
 #include "solver/core/TimeStep.hpp"
-#include "solver/coupling/MirrorWall.hpp"
-#include "solver/fem/CandidateLists.hpp"
-#include "solver/fem/RigidSurface.hpp"
 #include "solver/neighbors/CellGrid.hpp"
 #include "solver/sph/DensityFloor.hpp"
+#include "solver/walls/CandidateLists.hpp"
+#include "solver/walls/MirrorWall.hpp"
+#include "solver/walls/RigidSurface.hpp"
 
 namespace sabo::solver {
 

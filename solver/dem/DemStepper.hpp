@@ -22,9 +22,9 @@
 #include "solver/dem/ContactHistory.hpp"
 #include "solver/dem/DemParams.hpp"
 #include "solver/dem/Grains.hpp"
-#include "solver/fem/CandidateLists.hpp"
-#include "solver/fem/RigidSurface.hpp"
 #include "solver/neighbors/CellGrid.hpp"
+#include "solver/walls/CandidateLists.hpp"
+#include "solver/walls/RigidSurface.hpp"
 
 namespace sabo::solver::dem {
 

@@ -6,7 +6,7 @@
 #include <filesystem>
 #include <vector>
 
-#include "solver/fem/TriangleSurface.hpp"
+#include "solver/walls/TriangleSurface.hpp"
 
 namespace sabo::solver::io {
 

@@ -15,7 +15,7 @@
 #include <random>
 
 #include "../solver/DemTestSupport.hpp"
-#include "solver/fem/RigidSurface.hpp"
+#include "solver/walls/RigidSurface.hpp"
 
 using namespace sabo::solver;
 

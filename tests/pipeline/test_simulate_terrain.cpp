@@ -7,7 +7,7 @@
 #include "pipeline/HazardMaxima.hpp"
 #include "pipeline/SimulateGeometry.hpp"
 #include "pipeline/TerrainCase.hpp"
-#include "solver/fem/RigidSurface.hpp"
+#include "solver/walls/RigidSurface.hpp"
 #include "solver/io/Hdf5.hpp"
 #include "solver/io/GrainSnapshot.hpp"
 #include "solver/io/Snapshot.hpp"

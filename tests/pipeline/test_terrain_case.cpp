@@ -2,7 +2,7 @@
 // under the sediment, nothing inside a wall, local coordinates, scenarios.
 #include "pipeline/SimulateGeometry.hpp"
 #include "pipeline/TerrainCase.hpp"
-#include "solver/fem/RigidSurface.hpp"
+#include "solver/walls/RigidSurface.hpp"
 #include "core/Error.hpp"
 
 #include "SyntheticCase.hpp"

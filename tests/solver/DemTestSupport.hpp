@@ -4,7 +4,7 @@
 #include <string>
 
 #include "solver/dem/DemStepper.hpp"
-#include "solver/fem/TriangleSurface.hpp"
+#include "solver/walls/TriangleSurface.hpp"
 
 namespace sabo::test {
 

@@ -3,7 +3,7 @@
 #include <catch2/catch.hpp>
 #include <random>
 
-#include "solver/coupling/MirrorWall.hpp"
+#include "solver/walls/MirrorWall.hpp"
 
 using namespace sabo::solver;
 using namespace sabo::solver::mirror_wall;

@@ -2,8 +2,8 @@
 #include <catch2/catch.hpp>
 #include <random>
 
-#include "solver/fem/ClosestPoint.hpp"
-#include "solver/fem/RigidSurface.hpp"
+#include "solver/walls/ClosestPoint.hpp"
+#include "solver/walls/RigidSurface.hpp"
 #include "core/Error.hpp"
 
 using namespace sabo::solver;

@@ -1,4 +1,4 @@
-#include "solver/coupling/SurfaceContact.hpp"
+#include "solver/walls/SurfaceContact.hpp"
 
 #include <algorithm>
 #include <cmath>

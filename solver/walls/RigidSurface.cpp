@@ -1,11 +1,11 @@
-#include "solver/fem/RigidSurface.hpp"
+#include "solver/walls/RigidSurface.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <fmt/format.h>
 #include <limits>
 
-#include "solver/fem/ClosestPoint.hpp"
+#include "solver/walls/ClosestPoint.hpp"
 #include "core/Error.hpp"
 
 namespace sabo::solver {

@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "solver/fem/TriangleSurface.hpp"
+#include "solver/walls/TriangleSurface.hpp"
 
 namespace sabo::solver {
 

@@ -1,4 +1,4 @@
-#include "solver/fem/ClosestPoint.hpp"
+#include "solver/walls/ClosestPoint.hpp"
 
 namespace sabo::solver {
 

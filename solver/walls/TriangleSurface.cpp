@@ -1,4 +1,4 @@
-#include "solver/fem/TriangleSurface.hpp"
+#include "solver/walls/TriangleSurface.hpp"
 
 #include <fmt/format.h>
 

@@ -8,7 +8,7 @@
 // K_b is the particle material's bulk modulus (our choice: a rigid shell has no modulus
 // of its own); l_max the triangle's longest edge (LS-DYNA uses the shell's diagonal).
 #include "solver/core/SolverConfig.hpp"
-#include "solver/fem/RigidSurface.hpp"
+#include "solver/walls/RigidSurface.hpp"
 
 namespace sabo::solver::surface_contact {
 

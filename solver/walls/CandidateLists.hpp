@@ -8,7 +8,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "solver/fem/RigidSurface.hpp"
+#include "solver/walls/RigidSurface.hpp"
 
 namespace sabo::solver {
 
