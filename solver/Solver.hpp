@@ -1,6 +1,7 @@
 #pragma once
 // The SPH solver: particles of any number of materials, rigid triangle walls with
-// penalty contact, kick-drift-kick leapfrog with the adaptive step of PHYSICS.md 7.
+// penalty contact, kick-drift-kick leapfrog with the adaptive step of PHYSICS.md 7. A step's
+// stages, in order, are listed in one function, leapfrogStep (Step.hpp).
 //
 //   Solver s(config, {water});
 //   fillBox(s.particles(), lo, hi, L0, 2, 0, water);
@@ -12,7 +13,6 @@
 // cell grid's stable order), so a run is bit-identical for any thread count.
 #include <array>
 #include <cstdint>
-#include <functional>
 #include <limits>
 #include <memory>
 #include <string>
@@ -24,11 +24,9 @@
 #include "solver/core/Particles.hpp"
 #include "solver/core/SolverConfig.hpp"
 #include "solver/core/TimeStep.hpp"
-#include "solver/coupling/MirrorWall.hpp"
-#include "solver/fem/CandidateLists.hpp"
-#include "solver/fem/RigidSurface.hpp"
 #include "solver/neighbors/CellGrid.hpp"
 #include "solver/sph/DensityFloor.hpp"
+#include "solver/walls/FluidWalls.hpp"
 
 namespace sabo::solver {
 
@@ -65,14 +63,13 @@ public:
     // Each particle's volume m / rho_pair, m^3 (after initialize() or resume()): the volume
     // it stands for in the pair terms, so the outputs (flow depth, deposits, snapshots'
     // "volume") count a thinned particle of the density floor (DensityFloor.hpp) as the
-    // liquid it is, not as m / rho -- 33 times its liquid volume at 0.03 rho0, which made
-    // the Yohutagawa flow-depth map report a 4,410 m depth.
+    // liquid it is, not as m / rho, which overstates it by rho_cut / rho.
     std::vector<double> particleVolumes() const;
 
     // Adds rigid walls; their parts are appended to partNames(). Returns the global index
     // of the surface's first part. Call before initialize().
     int addWalls(TriangleSurface surface, const std::string& where = "walls");
-    const std::vector<std::string>& partNames() const { return partNames_; }
+    const std::vector<std::string>& partNames() const { return walls_.partNames(); }
     // Force exerted by the particles on each part at the last rate evaluation, N.
     const std::vector<Vec3>& partForces() const { return state_.partForces; }
 
@@ -82,6 +79,7 @@ public:
     // re-evaluating rates, so the run continues bit-identically.
     void resume(const SolverState& state);
 
+    // One step of the fluid alone (leapfrogStep without grains, Step.hpp).
     StepInfo step();
 
     // Outflow boundary (Outflow.hpp): particles outside it after a step's drift are removed
@@ -90,11 +88,6 @@ public:
     void setOutflow(std::shared_ptr<const OutflowBoundary> b) { outflow_ = std::move(b); }
     const OutflowTally& outflow() const { return state_.outflow; }
 
-    // Forces from outside the SPH (the grains of a coupled run, CoupledSolver.hpp):
-    // f(dt) runs inside step() after the wall contact -- particles at the new positions,
-    // accelerations complete -- and may add to particles().a before the closing half kick;
-    // initialize() calls it with dt = 0. Set before initialize() / resume().
-    void setExternalForces(std::function<void(double dt)> f) { externalForces_ = std::move(f); }
     // An upper bound on dt from outside (e.g. the grains' drag relaxation time), s, > 0;
     // it counts as the 'maximum' criterion. Infinity = none.
     void setStepCap(double dt) { stepCap_ = dt; }
@@ -108,22 +101,41 @@ public:
     // (DensityFloor.hpp), current after step() and initialize(); what outside forces on the
     // particles (the grains' coupling) should weigh volumes m/rho with.
     const std::vector<double>& pairDensities() const { return rhoPair_; }
-    // Pair interactions visited in the last rates pass (for throughput figures).
+    // Pair interactions visited in the last pairForcesAndGravity (for throughput figures).
     std::int64_t lastPairCount() const { return lastPairs_; }
 
 private:
+    template <class Grains>
+    friend StepInfo leapfrogStep(Solver& fluid, Grains* grains);
+
     void prepare(bool resuming);  // shared by initialize() and resume()
     void sizeScratch(std::size_t n);  // the per-particle arrays recomputed every step
-    // After the drift: removes the particles outside outflow_ (a selection of the arrays and
-    // of the wall candidate lists, in index order), before the neighbour search.
-    void removeOutflow();
 
-    // Sub-steps of step(), in order.
+    // The stages of a step, in the order leapfrogStep (Step.hpp) runs them.
     StepLimit chooseTimeStep() const;
-    // v += dt a, then (driftDt != 0) x += driftDt v: the opening kick and the drift in one
-    // pass (each pass costs a barrier).
+    // v += dt/2 a, then x += dt v, in one pass (each pass costs a barrier); counts the step.
+    void openingKickAndDrift(double dt);
+    // Removes the particles outside outflow_ (a selection of the arrays and of the wall
+    // candidate lists, in index order), before the neighbour search.
+    void removeOutflow();
+    void updateNeighbours();  // cell grid, reorder (every reorder_interval steps), neighbour lists
+    void findWallHits();      // FluidWalls::findHits: wall parts within 2h, mirror-image plane sets
+    // Velocity gradient L_i and density rate over the fluid pairs and the mirror images;
+    // the deviatoric stress from L (Bingham, or advanced over dt: elastic-plastic).
+    void stressAndDensityRate(double dt);
+    // rho += dt drho, then the pair density, s / rho^2 and the EOS pressure and sound speed.
+    void advanceDensityAndPressure(double dt);
+    // Accelerations: pressure, deviatoric stress and artificial viscosity over the fluid
+    // pairs and the mirror images, plus gravity; the images' share is the walls' force
+    // (FluidWalls::imageForces). Counts the pairs.
+    void pairForcesAndGravity();
+    // Penalty contact and Coulomb friction (FluidWalls::contact), the reactions on the parts.
+    void wallContact(double dt);
+    void closingKick(double dt);  // v += dt/2 a
+    StepInfo finishStep(const StepLimit& limit);  // t += dt; the step-limit statistics
+
+    // v += dt a, then (driftDt != 0) x += driftDt v; the walls' impulse.
     void kick(double dt, double driftDt = 0.0);
-    void updateNeighbours();
     void buildNeighbourLists();
     // The listed neighbours of i as arrays, for the loops vectorised across neighbours.
     struct NeighbourList {
@@ -134,8 +146,9 @@ private:
     NeighbourList listedNeighbours(std::size_t i) const {
         return {nbr_.data() + i * nbrStride_, nbrGradFactor_.data() + i * nbrStride_, nbrCount_[i]};
     }
-    // Fluid-pair sums of the two passes (no mirror images): velocity gradient L_i and
-    // density rate of i; acceleration of i by momentum and artificial viscosity.
+    // Fluid-pair sums (no mirror images) of stressAndDensityRate: velocity gradient L_i and
+    // density rate of i; of pairForcesAndGravity: acceleration of i by momentum and
+    // artificial viscosity.
     template <bool DensityDiffusion>
     void sumFluidKinematics(std::size_t i, Mat3& L, double& drho) const;
     Vec3 sumFluidMomentum(std::size_t i) const;
@@ -148,39 +161,21 @@ private:
     template <int NP>
     Vec3 sumImageMomentum(std::size_t i, const mirror_wall::PlaneSet<NP>& planes, const std::uint32_t* js,
                           std::uint32_t count, const Vec3& wallVelocity) const;
-    // f(planeSet, mask, js, count) for each image plane set of i (NP = planes in the set,
-    // 1 to 4), js the neighbours whose image lies in front of the planes within 2h.
-    // Replay: the selections the last !Replay call made for i (same positions and lists).
+    // FluidWalls::forEachImageSet over i's neighbour list.
     template <bool Replay, class F>
     void forEachImageSet(std::size_t i, const mirror_wall::Plane* planes, F&& f);
-    void findWallHits();  // nearest wall parts within 2h of each particle, kept for the step
-    int wallPlanes(std::size_t i, mirror_wall::Plane* planes) const;  // from the hits of i
-    // Velocity of the wall behind the mirror image `mask` of i's neighbours (its first
-    // plane's hit): zero unless a wall spins (TriangleSurface::spinOmega, VALIDATION.md V6).
-    Vec3 imageWallVelocity(std::size_t i, unsigned mask) const {
-        if (!anySpin_) return Vec3::Zero();
-        int k = 0;
-        while (!((mask >> k) & 1u)) ++k;
-        return wallVelocity_[i * maxWallHits + k];
-    }
-    void updateKinematics(double dt);  // velocity gradient -> stress; density rate -> rho, p
     void updatePressure();
     void updatePressure(std::size_t i);  // p, sound speed, p / rho^2 from rhoPair_
-    void computeRates();  // momentum (pressure, stress, artificial viscosity) + gravity
-    void contactWalls(double dt);
 
     SolverConfig config_;
     std::vector<MaterialParams> materials_;
     Kernel kernel_;
     Particles particles_;
     CellGrid grid_;
-    std::vector<RigidSurface> walls_;
-    std::vector<int> wallPartOffset_;
-    std::vector<std::string> partNames_;
+    FluidWalls walls_;
     SolverState state_;
     double dtContact_ = 0.0;
     bool ready_ = false;
-    std::function<void(double)> externalForces_;
     std::shared_ptr<const OutflowBoundary> outflow_;
     std::vector<std::uint8_t> outside_;    // per particle, removeOutflow's test
     std::vector<std::uint32_t> keep_;      // removeOutflow's selection
@@ -208,32 +203,8 @@ private:
     // forces still cancel exactly. (double: GCC 12 does not vectorise the float store, and
     // the extra 4 bytes per pair cost little next to the pair arithmetic.)
     std::vector<double> nbrGradFactor_;
-    struct WallHit {
-        SurfaceHit hit;
-        int wall;  // index into walls_
-    };
-    static constexpr int maxWallHits = 4;  // floor + two side walls + one structure
-    // Wall candidates per particle, Verlet-style: the triangles of each wall that can come
-    // within 2h of any point within wallSkin_ of wallCacheAt_[i] (RigidSurface::
-    // candidatesNear). Valid for whatever particle sits at index i while it is within the
-    // skin of that point, so the hits equal a fresh bin query's: results never depend on
-    // when a list was made (thread count, --resume, reordering).
-    // Skin / 2h: a larger skin makes the lists less often but longer (each step scans them).
-    static constexpr double wallSkinFraction = 0.25;
-    static constexpr std::uint32_t wallCandidateStride = 32;  // first length; doubled when short
-    std::vector<CandidateLists> wallCandidates_;  // per wall
-    std::vector<Vec3> wallCacheAt_, wallCacheScratch_;  // where the lists were made (NaN: none)
-    // New particle k is old order[k] of `before` (order may be a selection: the outflow).
-    void permuteWallCandidates(const std::vector<std::uint32_t>& order, std::size_t before);
-    std::vector<WallHit> wallHits_;        // maxWallHits slots per particle
-    std::vector<std::uint8_t> wallHitCount_;
-    bool anySpin_ = false;          // a wall spins: wallVelocity_ is filled
-    std::vector<Vec3> wallVelocity_;  // m/s, per hit slot: the wall's velocity at the hit
-    std::vector<Vec3> wallForce_;  // N, per hit slot: mirror-image force (computeRates), then + penalty (contactWalls)
-    static constexpr int maxImages = (1 << maxWallHits) - 1;
-    std::vector<std::uint8_t> imageMask_, imageCount_;  // per particle: plane sets to mirror across
-    static_assert(maxImages <= 16);
-    std::vector<std::uint16_t> imageSelected_;  // per list entry: bit s = in image set s's selection
+    // Per list entry: bit s = in image set s's selection (FluidWalls::forEachImageSet).
+    std::vector<std::uint16_t> imageSelected_;
 };
 
 }  // namespace sabo::solver

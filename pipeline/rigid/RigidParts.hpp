@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "pipeline/case/CaseFile.hpp"
-#include "solver/fem/TriangleSurface.hpp"
+#include "solver/walls/TriangleSurface.hpp"
 
 namespace sabo {
 

@@ -1,7 +1,7 @@
 #include "pipeline/simulate/TerrainCase.hpp"
 
 #include "pipeline/rigid/Surfaces.hpp"
-#include "solver/fem/RigidSurface.hpp"
+#include "solver/walls/RigidSurface.hpp"
 #include "core/Error.hpp"
 #include "terrain/Raster.hpp"
 

@@ -26,13 +26,7 @@ DemStepper::DemStepper(DemParams params, std::vector<GrainMaterial> materials)
 
 int DemStepper::addWalls(TriangleSurface surface, const std::string& where) {
     if (ready_) throw std::logic_error("DemStepper::addWalls after initialize()");
-    surface.validate(where);
-    const int first = static_cast<int>(partNames_.size());
-    wallPartOffset_.push_back(first);
-    partNames_.insert(partNames_.end(), surface.partNames.begin(), surface.partNames.end());
-    pendingWalls_.push_back(std::move(surface));
-    pendingWhere_.push_back(where);
-    return first;
+    return walls_.add(std::move(surface), where);  // binned at initialize(), for the largest grain
 }
 
 void DemStepper::checkGrains(std::size_t from) const {
@@ -54,8 +48,8 @@ void DemStepper::initialize() {
     const std::size_t n = G.size();
     checkGrains(0);
     setScales(G.maxRadius());
-    partForce_.assign(partNames_.size(), Vec3::Zero());
-    partImpulse_.assign(partNames_.size(), Vec3::Zero());
+    partForce_.assign(walls_.partNames().size(), Vec3::Zero());
+    partImpulse_.assign(walls_.partNames().size(), Vec3::Zero());
     history_.reset(n);
     wallHitPart_.assign(n * maxWallHits, -1);
     wallHitForce_.assign(n * maxWallHits, Vec3::Zero());
@@ -71,8 +65,7 @@ void DemStepper::setScales(double rMax) {
     rMax_ = rMax;
     skin_ = params_.skin * rMax_;
     wallQuery_ = rMax_ > 0.0 ? rMax_ + 0.5 * skin_ : 1.0;  // wall candidates: R + skin/2
-    walls_.clear();
-    for (std::size_t w = 0; w < pendingWalls_.size(); ++w) walls_.emplace_back(pendingWalls_[w], wallQuery_, pendingWhere_[w]);
+    walls_.bin(wallQuery_);
 }
 
 void DemStepper::admitNewGrains() {
@@ -126,9 +119,11 @@ double DemStepper::estimateContactDuration() const {
     // a = NORMK K R (or |NORMK|): a bound for every possible pair. Walls: K_c / m_k.
     const Grains& G = grains_;
     double maxSegment = 0.0;  // largest A / l_max of any wall triangle
-    for (const auto& w : walls_)
+    for (std::size_t s = 0; s < walls_.size(); ++s) {
+        const RigidSurface& w = walls_[s];
         for (std::size_t t = 0; t < w.mesh().triangles.size(); ++t)
             maxSegment = std::max(maxSegment, w.triangleArea(int(t)) / w.triangleMaxEdge(int(t)));
+    }
     double omega2 = 0.0;
     for (std::size_t i = 0; i < G.size(); ++i) {
         const double k = bulk_[G.material[i]];
@@ -207,9 +202,9 @@ int DemStepper::advance(double dt, int substeps) {
         n = std::isfinite(c) ? std::max(1, static_cast<int>(std::ceil(dt / c * (1.0 - 1e-12)))) : 1;
     }
     const double h = dt / n;
-    // The soft constraint's sub-step (SoftConstraintStep.hpp): with h itself, a 20-fold cut
-    // of the SPH step gave the grains resting on the terrain 400 times their wall stiffness
-    // at unchanged overlap.
+    // The soft constraint's sub-step (SoftConstraintStep.hpp): with h itself, a sudden cut
+    // of the SPH step would stiffen the walls under the grains resting on the terrain as
+    // 1 / h^2 at unchanged overlap.
     contactSubstep_ = soft_constraint::nextStep(contactSubstep_, h);
     if (!forcesValid_) {  // first pass: no old rate to predict the velocities with
         vNow_ = grains_.v;
@@ -241,7 +236,7 @@ void DemStepper::kick(double h) {
 // The closing half-kick of one leapfrog step and the opening one of the next are a single
 // kick; it is fused with the drift, the velocity prediction of GrainContact.hpp and the
 // largest displacement since the last neighbour build into one pass, because each parallel
-// region costs a barrier (they dominated the step on a loaded 2-core machine).
+// region costs a barrier (on a loaded machine, a wait for a descheduled thread).
 double DemStepper::kickDrift(double kickH, double h) {
     Grains& G = grains_;
     const Vec3 g = params_.gravity;
@@ -269,8 +264,8 @@ void DemStepper::rebuildNeighboursIfNeeded(double moved2) {
     if (!rebuild || G.size() == 0) return;
     grid_.build(G.x, 2.0 * rMax_ + skin_);
     // Verlet lists: every j within R_i + R_j + skin now stays a candidate until some grain has
-    // moved skin/2, so the force pass tests ~6 candidates per grain instead of the ~35 in
-    // the 27 cells (2x faster in bench_dem, 1 thread). Filled in grid order: deterministic.
+    // moved skin/2, so the force pass tests a few candidates per grain instead of every grain
+    // in the 27 cells. Filled in grid order: deterministic.
     const std::size_t n = G.size();
     neighbourStart_.assign(n + 1, 0);
     auto visit = [&](std::size_t i, auto&& take) {
@@ -374,7 +369,7 @@ bool DemStepper::contactPass(double h) {
             auto touch = [&](const SurfaceHit& hit) {
                 const double overlap = ri - hit.distance;
                 if (!(overlap > 0.0)) return;
-                const int part = wallPartOffset_[w] + hit.part;
+                const int part = walls_.part(w, hit.part);
                 ContactCoefficients c;
                 c.kn = wallStiffness(w, hit.triangle, i);
                 c.etan = dampingCoefficient(zw, G.m[i], c.kn);
