@@ -60,12 +60,7 @@ Solver::Solver(SolverConfig config, std::vector<MaterialParams> materials)
 
 int Solver::addWalls(TriangleSurface surface, const std::string& where) {
     if (ready_) throw std::logic_error("Solver::addWalls after initialize()");
-    const int offset = static_cast<int>(partNames_.size());
-    for (const auto& n : surface.partNames) partNames_.push_back(n);
-    // Mirror images reach 2h; the bins also serve the wall candidates, 2h + skin.
-    walls_.emplace_back(std::move(surface), kernel_.support() * (1.0 + wallSkinFraction), where);
-    wallPartOffset_.push_back(offset);
-    return offset;
+    return walls_.add(std::move(surface), kernel_.support(), where);
 }
 
 std::vector<double> Solver::particleVolumes() const { return volumesAt(particles_, rhoPair_); }
@@ -88,26 +83,14 @@ void Solver::prepare(bool resuming) {
     for (const auto& m : materials_) pCutOfMaterial_.push_back(m.p_cut);
     rhoFloorOfMaterial_.clear();
     for (const auto& m : materials_) rhoFloorOfMaterial_.push_back(config_.density_floor ? density_floor::of(m) : 0.0);
-    anySpin_ = false;
-    for (const auto& w : walls_) anySpin_ = anySpin_ || w.mesh().spinning();
+    walls_.prepare(n);
     sizeScratch(n);
     for (std::size_t i = 0; i < n; ++i) rhoPair_[i] = pairDensity(i);
-    if (anySpin_) std::fill(wallVelocity_.begin(), wallVelocity_.end(), Vec3::Zero());
-    wallCandidates_.resize(walls_.size(), CandidateLists(wallCandidateStride));
-    wallCacheAt_.clear();  // made afresh at the first findWallHits
-    state_.partForces.resize(partNames_.size(), Vec3::Zero());
-    // Contact step limit: the segment penalty must stay below leapfrog's stability bound
-    // (omega dt < 2); 0.3 sqrt(m/K) leaves a margin. The soft constraint scales with dt
-    // by construction and needs no limit.
-    dtContact_ = std::numeric_limits<double>::infinity();
+    state_.partForces.resize(partNames().size(), Vec3::Zero());
     double mMin = std::numeric_limits<double>::infinity(), kbMax = 0.0;
     for (std::size_t i = 0; i < n; ++i) mMin = std::min(mMin, particles_.m[i]);
     for (const auto& m : materials_) kbMax = std::max(kbMax, m.bulkModulus());
-    for (const auto& w : walls_)
-        for (int t = 0; t < static_cast<int>(w.mesh().triangles.size()); ++t) {
-            const double k = config_.contact.penalty_alpha * kbMax * w.triangleArea(t) / w.triangleMaxEdge(t);
-            if (k > 0.0) dtContact_ = std::min(dtContact_, 0.3 * std::sqrt(mMin / k));
-        }
+    dtContact_ = walls_.penaltyStepLimit(mMin, kbMax, config_.contact);
     ready_ = true;
 }
 
@@ -117,22 +100,17 @@ void Solver::sizeScratch(std::size_t n) {
     soundSpeed_.resize(n);
     sOverRho2_.resize(n);
     pairCount_.resize(n);
-    wallHitCount_.resize(n);
-    wallHits_.resize(n * maxWallHits);
-    wallForce_.resize(n * maxWallHits);
-    if (anySpin_) wallVelocity_.resize(n * maxWallHits, Vec3::Zero());
-    imageCount_.resize(n);
-    imageMask_.resize(n * maxImages);
+    walls_.resize(n);
 }
 
 void Solver::initialize() {
     prepare(false);
     state_ = SolverState{};
-    state_.partForces.assign(partNames_.size(), Vec3::Zero());
+    state_.partForces.assign(partNames().size(), Vec3::Zero());
     state_.contactStep = dtContact_;
     if (outflow_) requireInside(*outflow_, particles_.x, particles_.id, "particle", "move the fluid inside the model");
     updateNeighbours();
-    findWallHits();
+    walls_.findHits(particles_, kernel_.support(), config_.dim);
     updateKinematics(0.0);
     computeRates();
     contactWalls(chooseTimeStep().dt);
@@ -142,7 +120,7 @@ void Solver::initialize() {
 void Solver::resume(const SolverState& state) {
     prepare(true);
     state_ = state;
-    state_.partForces.resize(partNames_.size(), Vec3::Zero());
+    state_.partForces.resize(partNames().size(), Vec3::Zero());
     if (state_.contactStep > 0.0) dtContact_ = state_.contactStep;  // the lightest particle may have left
     else state_.contactStep = dtContact_;
     updatePressure();  // p is restored already; this refills the sound speeds the step limit reads
@@ -156,7 +134,7 @@ StepInfo Solver::step() {
     ++state_.step;
     removeOutflow();
     updateNeighbours();
-    findWallHits();
+    walls_.findHits(particles_, kernel_.support(), config_.dim);
     updateKinematics(dt);
     computeRates();
     contactWalls(dt);
@@ -219,7 +197,7 @@ void Solver::updateNeighbours() {
     grid_.build(particles_.x, cell);
     if (state_.step % config_.reorder_interval == 0) {  // keep neighbours close in memory
         particles_.permute(grid_.order());
-        permuteWallCandidates(grid_.order(), grid_.order().size());
+        walls_.permute(grid_.order(), grid_.order().size());
         grid_.build(particles_.x, cell);
     }
     buildNeighbourLists();
@@ -257,16 +235,6 @@ void Solver::buildNeighbourLists() {
     }
 }
 
-// The candidate lists follow their particles through a reorder or a removal (making them
-// afresh would be correct too, only slower).
-void Solver::permuteWallCandidates(const std::vector<std::uint32_t>& order, std::size_t before) {
-    if (wallCacheAt_.size() != before) return;
-    wallCacheScratch_.resize(order.size());
-    for (std::size_t k = 0; k < order.size(); ++k) wallCacheScratch_[k] = wallCacheAt_[order[k]];
-    wallCacheAt_.swap(wallCacheScratch_);
-    for (CandidateLists& c : wallCandidates_) c.permute(order);
-}
-
 // The test reads each position alone (any thread count), the tally and the selection run
 // in index order: removals and sums are the same in a resumed run. Allocation-free once
 // the scratch has grown; the arrays are only touched when something left.
@@ -292,86 +260,8 @@ void Solver::removeOutflow() {
         else keep_.push_back(std::uint32_t(i));
     }
     P.permute(keep_);
-    permuteWallCandidates(keep_, n);
+    walls_.permute(keep_, n);
     sizeScratch(keep_.size());
-}
-
-void Solver::findWallHits() {
-    Particles& P = particles_;
-    const std::size_t n = P.size();
-    const double R = kernel_.support(), skin = wallSkinFraction * R;
-    if (wallCacheAt_.size() != n) wallCacheAt_.assign(n, Vec3::Constant(std::numeric_limits<double>::quiet_NaN()));
-    for (CandidateLists& c : wallCandidates_) c.resize(n);
-    std::int64_t overflowed = 0;
-    const auto total = static_cast<std::int64_t>(n);
-#pragma omp parallel for schedule(dynamic, 512) reduction(+ : overflowed) if (total >= parallelMinParticles)
-    for (std::int64_t ii = 0; ii < total; ++ii) {
-        const auto i = static_cast<std::size_t>(ii);
-        const Vec3 xi = P.x[i];
-        if (!((xi - wallCacheAt_[i]).squaredNorm() <= skin * skin)) {  // moved off (or NaN: no list yet)
-            for (std::size_t w = 0; w < walls_.size(); ++w) {
-                wallCandidates_[w].make(walls_[w], i, xi, R, skin);
-                overflowed += wallCandidates_[w].overflowed(i) ? 1 : 0;
-            }
-            wallCacheAt_[i] = xi;
-        }
-        WallHit* mine = &wallHits_[i * maxWallHits];
-        int count = 0;
-        for (std::size_t w = 0; w < walls_.size(); ++w) {
-            auto keep = [&](const SurfaceHit& hit) {
-                // Keep the nearest maxWallHits (insertion by |distance|, ties by arrival).
-                int k = count < maxWallHits ? count++ : maxWallHits;
-                if (k == maxWallHits && !(std::abs(hit.distance) < std::abs(mine[k - 1].hit.distance))) return;
-                if (k == maxWallHits) k = maxWallHits - 1;
-                while (k > 0 && std::abs(hit.distance) < std::abs(mine[k - 1].hit.distance)) {
-                    mine[k] = mine[k - 1];
-                    --k;
-                }
-                mine[k] = {hit, int(w)};
-                if (config_.dim == 2) {  // plane flow: a y component from rounding would grow
-                    mine[k].hit.normal.y() = 0.0;  // (compressed lattices buckle out of plane)
-                    mine[k].hit.normal.normalize();
-                }
-            };
-            wallCandidates_[w].forEachPartHit(walls_[w], i, xi, R, keep);
-        }
-        wallHitCount_[i] = std::uint8_t(count);
-        if (anySpin_)
-            for (int k = 0; k < count; ++k)
-                wallVelocity_[i * maxWallHits + k] =
-                    walls_[mine[k].wall].mesh().velocityAt(P.x[i] - mine[k].hit.distance * mine[k].hit.normal);
-        // Image sets: every single plane, and combinations of mutually orthogonal planes.
-        int images = 0;
-        for (unsigned mask = 1; mask < (1u << count); ++mask) {
-            bool orthogonal = true;
-            for (int a = 0; a < count && orthogonal; ++a)
-                for (int b = a + 1; b < count && orthogonal; ++b)
-                    if (((mask >> a) & 1u) && ((mask >> b) & 1u))
-                        orthogonal = std::abs(mine[a].hit.normal.dot(mine[b].hit.normal)) < mirror_wall::orthogonalTolerance;
-            if (orthogonal) imageMask_[i * maxImages + images++] = std::uint8_t(mask);
-        }
-        imageCount_[i] = std::uint8_t(images);
-    }
-    // Lists too short for more than 1% of the particles (those used the bins): double them
-    // and make all lists afresh at the next step.
-    if (overflowed * 100 > total) {
-        for (CandidateLists& c : wallCandidates_)
-            for (std::size_t i = 0; i < n; ++i)
-                if (c.overflowed(i)) {
-                    c.setStride(2 * c.stride());
-                    break;
-                }
-        wallCacheAt_.clear();
-    }
-}
-
-int Solver::wallPlanes(std::size_t i, mirror_wall::Plane* planes) const {
-    const int count = wallHitCount_[i];
-    for (int k = 0; k < count; ++k) {
-        const SurfaceHit& hit = wallHits_[i * maxWallHits + k].hit;
-        planes[k] = {hit.normal, std::max(hit.distance, 0.0)};
-    }
-    return count;
 }
 
 void Solver::updatePressure() {
@@ -445,57 +335,12 @@ Vec3 Solver::sumFluidMomentum(std::size_t i) const {
     return {ax, ay, az};
 }
 
-// Most neighbours have no image within the support (they lie far from the wall), so the
-// image sums run over a selection: a branch-free compaction of the listed j whose image
-// across the set lies in front of every plane and within 2h, in list order.
-// The kinematics pass makes the selections and keeps them as one bit per set and list
-// entry (imageSelected_); the rates pass, at the same positions, lists and planes, reads
-// them back instead of mirroring every neighbour again.
 template <bool Replay, class F>
 void Solver::forEachImageSet(std::size_t i, const mirror_wall::Plane* planes, F&& f) {
-    static thread_local std::vector<std::uint32_t> selected;  // grows once per thread
     const NeighbourList nb = listedNeighbours(i);
-    if (selected.size() < nb.count) selected.resize(nbrStride_);
-    std::uint16_t* bits = imageSelected_.data() + i * nbrStride_;
-    const double* X = particles_.x.data()->data();
-    const Xyz xi = xyz(particles_.x[i]);
-    const double R2 = kernel_.support() * kernel_.support();
-    auto call = [&]<int NP>(unsigned mask, int s) {
-        mirror_wall::PlaneSet<NP> set;
-        int q = 0;
-        for (unsigned k = 0; mask >> k; ++k)
-            if ((mask >> k) & 1u) {
-                set.n[q] = xyz(planes[k].n);
-                set.d[q++] = planes[k].d;
-            }
-        std::uint32_t count = 0;
-        if constexpr (Replay) {
-            for (std::uint32_t k = 0; k < nb.count; ++k) {
-                selected[count] = nb.j[k];
-                count += (bits[k] >> s) & 1u;
-            }
-        } else {
-            const std::uint16_t keep = s == 0 ? 0 : 0xffff;  // the first set clears the bits
-            for (std::uint32_t k = 0; k < nb.count; ++k) {
-                Xyz xim, shift;
-                const bool inFront = mirror_wall::image(set, minus(xi, at(X, nb.j[k])), xim, shift);
-                const unsigned in = (inFront && xim.dot(xim) < R2) ? 1u : 0u;
-                selected[count] = nb.j[k];
-                count += in;
-                bits[k] = std::uint16_t((bits[k] & keep) | (in << s));
-            }
-        }
-        f(set, mask, selected.data(), count);
-    };
-    for (int s = 0; s < imageCount_[i]; ++s) {
-        const unsigned mask = imageMask_[i * maxImages + s];
-        switch (mirror_wall::planeCount(mask)) {
-            case 1: call.template operator()<1>(mask, s); break;
-            case 2: call.template operator()<2>(mask, s); break;
-            case 3: call.template operator()<3>(mask, s); break;
-            default: call.template operator()<maxWallHits>(mask, s); break;
-        }
-    }
+    walls_.forEachImageSet<Replay>(i, planes, xyz(particles_.x[i]), particles_.x.data()->data(),
+                                   {nb.j, nb.count, nbrStride_, imageSelected_.data() + i * nbrStride_},
+                                   kernel_.support(), f);
 }
 
 template <int NP>
@@ -577,11 +422,11 @@ void Solver::updateKinematics(double dt) {
             sumFluidKinematics<true>(i, L, drho);
         else
             sumFluidKinematics<false>(i, L, drho);
-        if (imageCount_[i] > 0) {  // mirror images of the neighbours (and of i) behind walls
-            mirror_wall::Plane planes[maxWallHits];
-            wallPlanes(i, planes);
+        if (walls_.hasImages(i)) {  // mirror images of the neighbours (and of i) behind walls
+            mirror_wall::Plane planes[FluidWalls::maxHits];
+            walls_.planes(i, planes);
             forEachImageSet<false>(i, planes, [&](const auto& set, unsigned mask, const std::uint32_t* js, std::uint32_t count) {
-                sumImageKinematics(i, set, js, count, imageWallVelocity(i, mask), L, drho);
+                sumImageKinematics(i, set, js, count, walls_.imageWallVelocity(i, mask), L, drho);
             });
         }
         P.drho[i] = drho;
@@ -610,14 +455,14 @@ void Solver::computeRates() {
     forEachParticle(P.size(), [&](std::size_t i) {
         const Vec3 acc = sumFluidMomentum(i);
         std::int64_t pairs = std::int64_t(nbrCount_[i]) - 1;
-        mirror_wall::Plane planes[maxWallHits];
-        const int nPlanes = wallPlanes(i, planes);
-        Vec3* wallAcc = &wallForce_[i * maxWallHits];
+        mirror_wall::Plane planes[FluidWalls::maxHits];
+        const int nPlanes = walls_.planes(i, planes);
+        Vec3* wallAcc = walls_.imageForces(i);
         for (int k = 0; k < nPlanes; ++k) wallAcc[k] = Vec3::Zero();
-        if (imageCount_[i] > 0) {  // mirror images: their force is the walls' force
+        if (walls_.hasImages(i)) {  // mirror images: their force is the walls' force
             forEachImageSet<true>(i, planes, [&](const auto& set, unsigned mask, const std::uint32_t* js, std::uint32_t count) {
                 pairs += count;
-                const Vec3 share = sumImageMomentum(i, set, js, count, imageWallVelocity(i, mask)) /
+                const Vec3 share = sumImageMomentum(i, set, js, count, walls_.imageWallVelocity(i, mask)) /
                                    double(mirror_wall::planeCount(mask));
                 for (int q = 0; q < nPlanes; ++q)  // corner images are shared
                     if ((mask >> q) & 1u) wallAcc[q] += share;
@@ -632,45 +477,9 @@ void Solver::computeRates() {
     lastPairs_ = total;
 }
 
-// Wall forces on each particle: the mirror images behind the walls (computeRates), the
-// penalty contact that keeps particles out, and Coulomb friction on their sum's normal
-// part (PHYSICS.md 5).
-// Their reactions go to the wall parts.
 void Solver::contactWalls(double dt) {
-    Particles& P = particles_;
-    const double rc = 0.5 * config_.particle_spacing;
-    const auto n = static_cast<std::int64_t>(P.size());
-#pragma omp parallel for schedule(static) if (n >= parallelMinParticles)
-    for (std::int64_t i = 0; i < n; ++i) {
-        const MaterialParams& mat = materials_[P.material[i]];
-        surface_contact::Slave slave{P.x[i], P.v[i], P.m[i], rc, mat.bulkModulus()};
-        Vec3 f = Vec3::Zero();
-        for (int k = 0; k < wallHitCount_[i]; ++k) {
-            const std::size_t slot = std::size_t(i) * maxWallHits + k;
-            if (anySpin_) slave.v = P.v[i] - wallVelocity_[slot];  // relative to a spinning wall
-            // The slot held the mirror images' force (computeRates); it now holds the
-            // hit's whole force, summed into the parts below.
-            const auto& [hit, w] = wallHits_[slot];
-            Vec3& fw = wallForce_[slot];
-            fw += surface_contact::force(walls_[w], hit, slave, dt, config_.contact);
-            fw += wall_friction::coulomb(slave.v, hit.normal, fw.dot(hit.normal), P.m[i], dt, config_.contact);
-            f += fw;
-        }
-        // Plane flow: rounding in the closest point must not push y off 0 (a 2D run
-        // with y != 0 cannot be resumed; tests/solver/test_io.cpp checkpoint test).
-        if (config_.dim == 2) f.y() = 0.0;
-        P.fc[i] = f;
-        P.a[i] += f / P.m[i];
-    }
-    // Reactions on the structures, summed in particle order: the same bits for any
-    // thread count.
-    std::fill(state_.partForces.begin(), state_.partForces.end(), Vec3::Zero());
-    for (std::int64_t i = 0; i < n; ++i)
-        for (int k = 0; k < wallHitCount_[i]; ++k) {
-            const std::size_t slot = std::size_t(i) * maxWallHits + k;
-            const auto& [hit, w] = wallHits_[slot];
-            state_.partForces[wallPartOffset_[w] + hit.part] -= wallForce_[slot];
-        }
+    walls_.contact(particles_, materials_, 0.5 * config_.particle_spacing, dt, config_.contact, config_.dim,
+                   state_.partForces);
 }
 
 }  // namespace sabo::solver

@@ -26,9 +26,7 @@
 #include "solver/core/TimeStep.hpp"
 #include "solver/neighbors/CellGrid.hpp"
 #include "solver/sph/DensityFloor.hpp"
-#include "solver/walls/CandidateLists.hpp"
-#include "solver/walls/MirrorWall.hpp"
-#include "solver/walls/RigidSurface.hpp"
+#include "solver/walls/FluidWalls.hpp"
 
 namespace sabo::solver {
 
@@ -72,7 +70,7 @@ public:
     // Adds rigid walls; their parts are appended to partNames(). Returns the global index
     // of the surface's first part. Call before initialize().
     int addWalls(TriangleSurface surface, const std::string& where = "walls");
-    const std::vector<std::string>& partNames() const { return partNames_; }
+    const std::vector<std::string>& partNames() const { return walls_.partNames(); }
     // Force exerted by the particles on each part at the last rate evaluation, N.
     const std::vector<Vec3>& partForces() const { return state_.partForces; }
 
@@ -148,21 +146,9 @@ private:
     template <int NP>
     Vec3 sumImageMomentum(std::size_t i, const mirror_wall::PlaneSet<NP>& planes, const std::uint32_t* js,
                           std::uint32_t count, const Vec3& wallVelocity) const;
-    // f(planeSet, mask, js, count) for each image plane set of i (NP = planes in the set,
-    // 1 to 4), js the neighbours whose image lies in front of the planes within 2h.
-    // Replay: the selections the last !Replay call made for i (same positions and lists).
+    // FluidWalls::forEachImageSet over i's neighbour list.
     template <bool Replay, class F>
     void forEachImageSet(std::size_t i, const mirror_wall::Plane* planes, F&& f);
-    void findWallHits();  // nearest wall parts within 2h of each particle, kept for the step
-    int wallPlanes(std::size_t i, mirror_wall::Plane* planes) const;  // from the hits of i
-    // Velocity of the wall behind the mirror image `mask` of i's neighbours (its first
-    // plane's hit): zero unless a wall spins (TriangleSurface::spinOmega, VALIDATION.md V6).
-    Vec3 imageWallVelocity(std::size_t i, unsigned mask) const {
-        if (!anySpin_) return Vec3::Zero();
-        int k = 0;
-        while (!((mask >> k) & 1u)) ++k;
-        return wallVelocity_[i * maxWallHits + k];
-    }
     void updateKinematics(double dt);  // velocity gradient -> stress; density rate -> rho, p
     void updatePressure();
     void updatePressure(std::size_t i);  // p, sound speed, p / rho^2 from rhoPair_
@@ -174,9 +160,7 @@ private:
     Kernel kernel_;
     Particles particles_;
     CellGrid grid_;
-    std::vector<RigidSurface> walls_;
-    std::vector<int> wallPartOffset_;
-    std::vector<std::string> partNames_;
+    FluidWalls walls_;
     SolverState state_;
     double dtContact_ = 0.0;
     bool ready_ = false;
@@ -208,32 +192,8 @@ private:
     // forces still cancel exactly. (double: GCC 12 does not vectorise the float store, and
     // the extra 4 bytes per pair cost little next to the pair arithmetic.)
     std::vector<double> nbrGradFactor_;
-    struct WallHit {
-        SurfaceHit hit;
-        int wall;  // index into walls_
-    };
-    static constexpr int maxWallHits = 4;  // floor + two side walls + one structure
-    // Wall candidates per particle, Verlet-style: the triangles of each wall that can come
-    // within 2h of any point within wallSkin_ of wallCacheAt_[i] (RigidSurface::
-    // candidatesNear). Valid for whatever particle sits at index i while it is within the
-    // skin of that point, so the hits equal a fresh bin query's: results never depend on
-    // when a list was made (thread count, --resume, reordering).
-    // Skin / 2h: a larger skin makes the lists less often but longer (each step scans them).
-    static constexpr double wallSkinFraction = 0.25;
-    static constexpr std::uint32_t wallCandidateStride = 32;  // first length; doubled when short
-    std::vector<CandidateLists> wallCandidates_;  // per wall
-    std::vector<Vec3> wallCacheAt_, wallCacheScratch_;  // where the lists were made (NaN: none)
-    // New particle k is old order[k] of `before` (order may be a selection: the outflow).
-    void permuteWallCandidates(const std::vector<std::uint32_t>& order, std::size_t before);
-    std::vector<WallHit> wallHits_;        // maxWallHits slots per particle
-    std::vector<std::uint8_t> wallHitCount_;
-    bool anySpin_ = false;          // a wall spins: wallVelocity_ is filled
-    std::vector<Vec3> wallVelocity_;  // m/s, per hit slot: the wall's velocity at the hit
-    std::vector<Vec3> wallForce_;  // N, per hit slot: mirror-image force (computeRates), then + penalty (contactWalls)
-    static constexpr int maxImages = (1 << maxWallHits) - 1;
-    std::vector<std::uint8_t> imageMask_, imageCount_;  // per particle: plane sets to mirror across
-    static_assert(maxImages <= 16);
-    std::vector<std::uint16_t> imageSelected_;  // per list entry: bit s = in image set s's selection
+    // Per list entry: bit s = in image set s's selection (FluidWalls::forEachImageSet).
+    std::vector<std::uint16_t> imageSelected_;
 };
 
 }  // namespace sabo::solver

@@ -26,13 +26,7 @@ DemStepper::DemStepper(DemParams params, std::vector<GrainMaterial> materials)
 
 int DemStepper::addWalls(TriangleSurface surface, const std::string& where) {
     if (ready_) throw std::logic_error("DemStepper::addWalls after initialize()");
-    surface.validate(where);
-    const int first = static_cast<int>(partNames_.size());
-    wallPartOffset_.push_back(first);
-    partNames_.insert(partNames_.end(), surface.partNames.begin(), surface.partNames.end());
-    pendingWalls_.push_back(std::move(surface));
-    pendingWhere_.push_back(where);
-    return first;
+    return walls_.add(std::move(surface), where);  // binned at initialize(), for the largest grain
 }
 
 void DemStepper::checkGrains(std::size_t from) const {
@@ -54,8 +48,8 @@ void DemStepper::initialize() {
     const std::size_t n = G.size();
     checkGrains(0);
     setScales(G.maxRadius());
-    partForce_.assign(partNames_.size(), Vec3::Zero());
-    partImpulse_.assign(partNames_.size(), Vec3::Zero());
+    partForce_.assign(walls_.partNames().size(), Vec3::Zero());
+    partImpulse_.assign(walls_.partNames().size(), Vec3::Zero());
     history_.reset(n);
     wallHitPart_.assign(n * maxWallHits, -1);
     wallHitForce_.assign(n * maxWallHits, Vec3::Zero());
@@ -71,8 +65,7 @@ void DemStepper::setScales(double rMax) {
     rMax_ = rMax;
     skin_ = params_.skin * rMax_;
     wallQuery_ = rMax_ > 0.0 ? rMax_ + 0.5 * skin_ : 1.0;  // wall candidates: R + skin/2
-    walls_.clear();
-    for (std::size_t w = 0; w < pendingWalls_.size(); ++w) walls_.emplace_back(pendingWalls_[w], wallQuery_, pendingWhere_[w]);
+    walls_.bin(wallQuery_);
 }
 
 void DemStepper::admitNewGrains() {
@@ -126,9 +119,11 @@ double DemStepper::estimateContactDuration() const {
     // a = NORMK K R (or |NORMK|): a bound for every possible pair. Walls: K_c / m_k.
     const Grains& G = grains_;
     double maxSegment = 0.0;  // largest A / l_max of any wall triangle
-    for (const auto& w : walls_)
+    for (std::size_t s = 0; s < walls_.size(); ++s) {
+        const RigidSurface& w = walls_[s];
         for (std::size_t t = 0; t < w.mesh().triangles.size(); ++t)
             maxSegment = std::max(maxSegment, w.triangleArea(int(t)) / w.triangleMaxEdge(int(t)));
+    }
     double omega2 = 0.0;
     for (std::size_t i = 0; i < G.size(); ++i) {
         const double k = bulk_[G.material[i]];
@@ -374,7 +369,7 @@ bool DemStepper::contactPass(double h) {
             auto touch = [&](const SurfaceHit& hit) {
                 const double overlap = ri - hit.distance;
                 if (!(overlap > 0.0)) return;
-                const int part = wallPartOffset_[w] + hit.part;
+                const int part = walls_.part(w, hit.part);
                 ContactCoefficients c;
                 c.kn = wallStiffness(w, hit.triangle, i);
                 c.etan = dampingCoefficient(zw, G.m[i], c.kn);

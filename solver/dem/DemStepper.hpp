@@ -11,8 +11,8 @@
 //   dem.advance(dtSph, 10);             // or a fixed count
 //
 // Grain-grain pairs come from Verlet lists with a skin, built on a cell grid and rebuilt
-// when a grain has moved half the skin; walls from the binned RigidSurface; the contact laws live in GrainContact.hpp. The force pass is
-// gather-style (each grain sums its own contacts in the grid's stable order, and keeps its
+// when a grain has moved half the skin; walls from the binned surfaces (WallSet.hpp); the
+// contact laws live in GrainContact.hpp. The force pass is gather-style (each grain sums its own contacts in the grid's stable order, and keeps its
 // own copy of every tangential spring), so results are bit-identical for any thread count.
 // External forces (drag, buoyancy) go into grains().fExt before advance().
 #include <string>
@@ -24,7 +24,7 @@
 #include "solver/dem/Grains.hpp"
 #include "solver/neighbors/CellGrid.hpp"
 #include "solver/walls/CandidateLists.hpp"
-#include "solver/walls/RigidSurface.hpp"
+#include "solver/walls/WallSet.hpp"
 
 namespace sabo::solver::dem {
 
@@ -62,7 +62,7 @@ public:
 
     // Adds rigid walls; returns the global index of their first part. Call before initialize().
     int addWalls(TriangleSurface surface, const std::string& where = "walls");
-    const std::vector<std::string>& partNames() const { return partNames_; }
+    const std::vector<std::string>& partNames() const { return walls_.partNames(); }
     // Mean force of the grains on each part over the last advance(), N.
     const std::vector<Vec3>& partForces() const { return partForce_; }
 
@@ -117,11 +117,7 @@ private:
     std::vector<GrainMaterial> materials_;
     std::vector<double> bulk_;  // per material
     Grains grains_;
-    std::vector<TriangleSurface> pendingWalls_;
-    std::vector<std::string> pendingWhere_;
-    std::vector<RigidSurface> walls_;
-    std::vector<int> wallPartOffset_;
-    std::vector<std::string> partNames_;
+    WallSet walls_;
     std::vector<Vec3> partForce_, partImpulse_;
 
     CellGrid grid_;
