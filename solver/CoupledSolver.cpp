@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 #include <omp.h>
 
+#include "solver/Step.hpp"
 #include "solver/coupling/DragLaw.hpp"
 #include "core/Error.hpp"
 
@@ -25,7 +26,6 @@ CoupledSolver::CoupledSolver(Solver sph, dem::DemStepper dem, CouplingParams par
     : sph_(std::move(sph)), dem_(std::move(dem)), params_(std::move(params)) {
     params_.validate();
     for (const auto& m : sph_.materials()) muOfMaterial_.push_back(m.mu);
-    sph_.setExternalForces([this](double dt) { couple(dt); });
 }
 
 void CoupledSolver::addWalls(const TriangleSurface& surface, const std::string& where) {
@@ -70,7 +70,9 @@ void CoupledSolver::prepare(const dem::DemState* resumeFrom) {
 void CoupledSolver::initialize() {
     if (outflow_) requireInside(*outflow_, dem_.grains().x, dem_.grains().id, "grain", "move the grains inside the model");
     prepare(nullptr);
-    sph_.initialize();  // runs couple(0): the coupling forces at t = 0
+    sph_.initialize();
+    removeGrainOutflow();
+    grainFluidForces();  // the coupling forces at t = 0
 }
 
 void CoupledSolver::resume(const SolverState& sphState, const dem::DemState& demState, double stepCap) {
@@ -84,20 +86,30 @@ void CoupledSolver::resume(const SolverState& sphState, const dem::DemState& dem
 
 StepInfo CoupledSolver::step() {
     if (!ready_) throw std::logic_error("CoupledSolver::step before initialize() or resume()");
-    const double start = omp_get_wtime(), inCoupling = times_.dem + times_.coupling;
-    const StepInfo info = sph_.step();
-    times_.sph += (omp_get_wtime() - start) - (times_.dem + times_.coupling - inCoupling);
+    const double start = omp_get_wtime(), inGrains = times_.dem + times_.coupling;
+    const StepInfo info = leapfrogStep(sph_, this);
+    times_.sph += (omp_get_wtime() - start) - (times_.dem + times_.coupling - inGrains);
     return info;
 }
 
-void CoupledSolver::couple(double dt) {
-    dem::Grains& G = dem_.grains();
-    if (G.size() == 0 && dem_.outflow().count == 0) return;  // a run without grains
+void CoupledSolver::advanceGrains(double dt) {
+    if (!hadGrains()) return;
     const double t0 = omp_get_wtime();
     if (dt > 0.0) dem_.advance(dt);  // under last step's fExt
-    if (outflow_) dem_.removeOutside(*outflow_);
+    times_.dem += omp_get_wtime() - t0;
+}
+
+void CoupledSolver::removeGrainOutflow() {
+    if (!hadGrains() || !outflow_) return;
+    const double t0 = omp_get_wtime();
+    dem_.removeOutside(*outflow_);
+    times_.dem += omp_get_wtime() - t0;
+}
+
+void CoupledSolver::grainFluidForces() {
+    dem::Grains& G = dem_.grains();
+    if (!hadGrains()) return;
     const double t1 = omp_get_wtime();
-    times_.dem += t1 - t0;
     if (G.size() == 0) {  // all have left: nothing to couple, no drag limit
         stepCap_ = std::numeric_limits<double>::infinity();
         sph_.setStepCap(stepCap_);

@@ -1,16 +1,17 @@
 #pragma once
-// The SPH-DEM-FEM coupled run (PHYSICS.md sections 3-5). The SPH Solver owns the time step;
-// inside each of its steps, once the fluid is at the new positions and has met the walls
-// (Solver::setExternalForces), the grains
-//   1. advance over the same dt (DemStepper sub-cycles at <= t_c/20) under the coupling
-//      forces of the previous evaluation, touching each other and the same rigid walls as
-//      the fluid (DEM-FEM contact, per-part reactions kept apart from the fluid's);
+// The SPH-DEM coupled run with rigid walls (PHYSICS.md sections 3-5). The SPH Solver's
+// criteria choose the time step; each step (leapfrogStep, Step.hpp, lists the stages), once
+// the fluid is at the new positions and has met the walls, the grains
+//   1. advance over the same dt (advanceGrains: DemStepper sub-cycles at <= t_c/20) under
+//      the coupling forces of the previous evaluation, touching each other and the same
+//      rigid walls as the fluid (per-part reactions kept apart from the fluid's), and those
+//      outside the outflow boundary leave (removeGrainOutflow);
 //   2. sample the fluid at their new positions (FluidAtGrains: porosity, fluid velocity,
 //      pressure gradient, with the coupling kernel of smoothing length h_c), over the
 //      grain-fluid pairs found once (KernelPairs) for this and the reaction;
 //   3. get drag + buoyancy (GrainFluidForces; held in Grains::fExt for the next advance), and
 //      the fluid gets the equal and opposite reaction in its accelerations before its
-//      closing half kick.
+//      closing half kick (2 and 3: grainFluidForces).
 // With a constant dt the fluid receives exactly minus the grains' coupling impulse (half
 // kick of this step + half kick of the next = one advance under fExt); with a varying dt
 // they differ by (dt_n - dt_{n+1})/2 F per step.
@@ -52,8 +53,6 @@ class CoupledSolver {
 public:
     // Throws sabo::InputError for bad params. The grains may be added later, before initialize().
     CoupledSolver(Solver sph, dem::DemStepper dem, CouplingParams params);
-    CoupledSolver(const CoupledSolver&) = delete;  // the SPH solver's hook points at this object
-    CoupledSolver& operator=(const CoupledSolver&) = delete;
 
     Solver& sph() { return sph_; }
     const Solver& sph() const { return sph_; }
@@ -86,6 +85,7 @@ public:
     // stepCap() had when the checkpoint was written.
     void resume(const SolverState& sphState, const dem::DemState& demState, double stepCap);
 
+    // One step of the fluid and the grains (leapfrogStep, Step.hpp).
     StepInfo step();
     double time() const { return sph_.time(); }
     std::int64_t stepCount() const { return sph_.stepCount(); }
@@ -95,10 +95,20 @@ public:
     const PhaseTimes& phaseTimes() const { return times_; }
 
 private:
+    template <class Grains>
+    friend StepInfo leapfrogStep(Solver& fluid, Grains* grains);
+
     // Checks, DemStepper::initialize (and resume from `resumeFrom`), then the coupling kernel:
     // its default h_c reads the grains' radius scale, which outlives grains that leave.
     void prepare(const dem::DemState* resumeFrom);
-    void couple(double dt);  // the hook: advance the grains, sample, forces, reaction
+    // The grains' stages of a step, in the order leapfrogStep runs them; none does anything
+    // in a run that never had grains.
+    bool hadGrains() const { return dem_.grains().size() > 0 || dem_.outflow().count > 0; }
+    void advanceGrains(double dt);  // DEM sub-steps over dt, under the last coupling forces
+    void removeGrainOutflow();      // the grains outside the outflow boundary leave
+    // Samples the fluid at the grains; drag + buoyancy on them (Grains::fExt), the reaction
+    // in the fluid's accelerations; the drag's step cap for the next dt.
+    void grainFluidForces();
     double dragRelaxationCap() const;
 
     Solver sph_;

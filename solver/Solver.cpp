@@ -1,5 +1,7 @@
 #include "solver/Solver.hpp"
 
+#include "solver/Step.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <fmt/format.h>
@@ -110,11 +112,11 @@ void Solver::initialize() {
     state_.contactStep = dtContact_;
     if (outflow_) requireInside(*outflow_, particles_.x, particles_.id, "particle", "move the fluid inside the model");
     updateNeighbours();
-    walls_.findHits(particles_, kernel_.support(), config_.dim);
-    updateKinematics(0.0);
-    computeRates();
-    contactWalls(chooseTimeStep().dt);
-    if (externalForces_) externalForces_(0.0);
+    findWallHits();
+    stressAndDensityRate(0.0);
+    advanceDensityAndPressure(0.0);
+    pairForcesAndGravity();
+    wallContact(chooseTimeStep().dt);
 }
 
 void Solver::resume(const SolverState& state) {
@@ -126,20 +128,17 @@ void Solver::resume(const SolverState& state) {
     updatePressure();  // p is restored already; this refills the sound speeds the step limit reads
 }
 
-StepInfo Solver::step() {
-    if (!ready_) throw std::logic_error("Solver::step before initialize() or resume()");
-    const StepLimit limit = chooseTimeStep();
-    const double dt = limit.dt;
+StepInfo Solver::step() { return leapfrogStep<void>(*this, nullptr); }
+
+void Solver::openingKickAndDrift(double dt) {
     kick(0.5 * dt, dt);
     ++state_.step;
-    removeOutflow();
-    updateNeighbours();
-    walls_.findHits(particles_, kernel_.support(), config_.dim);
-    updateKinematics(dt);
-    computeRates();
-    contactWalls(dt);
-    if (externalForces_) externalForces_(dt);
-    kick(0.5 * dt);
+}
+
+void Solver::closingKick(double dt) { kick(0.5 * dt); }
+
+StepInfo Solver::finishStep(const StepLimit& limit) {
+    const double dt = limit.dt;
     state_.time += dt;
     spdlog::debug("step {} t = {:.6e} s dt = {:.3e} s (limited by {})", state_.step, state_.time, dt,
                   toString(limit.criterion));
@@ -191,6 +190,8 @@ void Solver::kick(double dt, double driftDt) {
     for (const Vec3& fi : P.fc) f += fi;
     state_.wallImpulse += dt * f;
 }
+
+void Solver::findWallHits() { walls_.findHits(particles_, kernel_.support(), config_.dim); }
 
 void Solver::updateNeighbours() {
     const double cell = 0.5 * kernel_.support();  // 5^3 cells around a particle
@@ -282,7 +283,8 @@ void Solver::updatePressure(std::size_t i) {
 // Rep. Prog. Phys. 68:1703, section 7): rho^{n+1} = rho^n + dt drho(x^{n+1}, v^{n+1/2}).
 // Kicking rho together with v instead (both from the same stale rates) is forward Euler
 // on the acoustic mode and grows without bound at CFL 0.25 (a column at rest explodes).
-// One pass gathers the velocity gradient and the density rate; a second applies them.
+// One pass (stressAndDensityRate) gathers the velocity gradient and the density rate; a
+// second (advanceDensityAndPressure) applies them.
 // The fluid-pair loops run 8 neighbours at a time (omp simd; reductions in fixed lanes,
 // so the sums depend on the list alone, never on the thread). Plain doubles throughout:
 // see Xyz. j = i needs no branch: its kernel factor is 0, so every term vanishes.
@@ -411,7 +413,7 @@ Vec3 Solver::sumImageMomentum(std::size_t i, const mirror_wall::PlaneSet<NP>& pl
     return {ax, ay, az};
 }
 
-void Solver::updateKinematics(double dt) {
+void Solver::stressAndDensityRate(double dt) {
     Particles& P = particles_;
     // The arrays may have been reordered since the last step (updateNeighbours).
     forEachParticle(P.size(), [&](std::size_t i) { rhoPair_[i] = pairDensity(i); });
@@ -441,7 +443,11 @@ void Solver::updateKinematics(double dt) {
             P.muEff[i] = 0.0;
         }
     });
-    forEachParticle(P.size(), [&](std::size_t i) {  // after the gather: rho_j was read above
+}
+
+void Solver::advanceDensityAndPressure(double dt) {
+    Particles& P = particles_;
+    forEachParticle(P.size(), [&](std::size_t i) {  // after the gather: rho_j was read in stressAndDensityRate
         P.rho[i] += dt * P.drho[i];
         rhoPair_[i] = pairDensity(i);
         sOverRho2_[i] = P.s[i] * (1.0 / (rhoPair_[i] * rhoPair_[i]));
@@ -449,7 +455,7 @@ void Solver::updateKinematics(double dt) {
     });
 }
 
-void Solver::computeRates() {
+void Solver::pairForcesAndGravity() {
     Particles& P = particles_;
     const Vec3 g = gravity::acceleration(config_.gravity);
     forEachParticle(P.size(), [&](std::size_t i) {
@@ -477,7 +483,7 @@ void Solver::computeRates() {
     lastPairs_ = total;
 }
 
-void Solver::contactWalls(double dt) {
+void Solver::wallContact(double dt) {
     walls_.contact(particles_, materials_, 0.5 * config_.particle_spacing, dt, config_.contact, config_.dim,
                    state_.partForces);
 }

@@ -1,6 +1,7 @@
 #pragma once
 // The SPH solver: particles of any number of materials, rigid triangle walls with
-// penalty contact, kick-drift-kick leapfrog with the adaptive step of PHYSICS.md 7.
+// penalty contact, kick-drift-kick leapfrog with the adaptive step of PHYSICS.md 7. A step's
+// stages, in order, are listed in one function, leapfrogStep (Step.hpp).
 //
 //   Solver s(config, {water});
 //   fillBox(s.particles(), lo, hi, L0, 2, 0, water);
@@ -12,7 +13,6 @@
 // cell grid's stable order), so a run is bit-identical for any thread count.
 #include <array>
 #include <cstdint>
-#include <functional>
 #include <limits>
 #include <memory>
 #include <string>
@@ -80,6 +80,7 @@ public:
     // re-evaluating rates, so the run continues bit-identically.
     void resume(const SolverState& state);
 
+    // One step of the fluid alone (leapfrogStep without grains, Step.hpp).
     StepInfo step();
 
     // Outflow boundary (Outflow.hpp): particles outside it after a step's drift are removed
@@ -88,11 +89,6 @@ public:
     void setOutflow(std::shared_ptr<const OutflowBoundary> b) { outflow_ = std::move(b); }
     const OutflowTally& outflow() const { return state_.outflow; }
 
-    // Forces from outside the SPH (the grains of a coupled run, CoupledSolver.hpp):
-    // f(dt) runs inside step() after the wall contact -- particles at the new positions,
-    // accelerations complete -- and may add to particles().a before the closing half kick;
-    // initialize() calls it with dt = 0. Set before initialize() / resume().
-    void setExternalForces(std::function<void(double dt)> f) { externalForces_ = std::move(f); }
     // An upper bound on dt from outside (e.g. the grains' drag relaxation time), s, > 0;
     // it counts as the 'maximum' criterion. Infinity = none.
     void setStepCap(double dt) { stepCap_ = dt; }
@@ -106,22 +102,41 @@ public:
     // (DensityFloor.hpp), current after step() and initialize(); what outside forces on the
     // particles (the grains' coupling) should weigh volumes m/rho with.
     const std::vector<double>& pairDensities() const { return rhoPair_; }
-    // Pair interactions visited in the last rates pass (for throughput figures).
+    // Pair interactions visited in the last pairForcesAndGravity (for throughput figures).
     std::int64_t lastPairCount() const { return lastPairs_; }
 
 private:
+    template <class Grains>
+    friend StepInfo leapfrogStep(Solver& fluid, Grains* grains);
+
     void prepare(bool resuming);  // shared by initialize() and resume()
     void sizeScratch(std::size_t n);  // the per-particle arrays recomputed every step
-    // After the drift: removes the particles outside outflow_ (a selection of the arrays and
-    // of the wall candidate lists, in index order), before the neighbour search.
-    void removeOutflow();
 
-    // Sub-steps of step(), in order.
+    // The stages of a step, in the order leapfrogStep (Step.hpp) runs them.
     StepLimit chooseTimeStep() const;
-    // v += dt a, then (driftDt != 0) x += driftDt v: the opening kick and the drift in one
-    // pass (each pass costs a barrier).
+    // v += dt/2 a, then x += dt v, in one pass (each pass costs a barrier); counts the step.
+    void openingKickAndDrift(double dt);
+    // Removes the particles outside outflow_ (a selection of the arrays and of the wall
+    // candidate lists, in index order), before the neighbour search.
+    void removeOutflow();
+    void updateNeighbours();  // cell grid, reorder (every reorder_interval steps), neighbour lists
+    void findWallHits();      // FluidWalls::findHits: wall parts within 2h, mirror-image plane sets
+    // Velocity gradient L_i and density rate over the fluid pairs and the mirror images;
+    // the deviatoric stress from L (Bingham, or advanced over dt: elastic-plastic).
+    void stressAndDensityRate(double dt);
+    // rho += dt drho, then the pair density, s / rho^2 and the EOS pressure and sound speed.
+    void advanceDensityAndPressure(double dt);
+    // Accelerations: pressure, deviatoric stress and artificial viscosity over the fluid
+    // pairs and the mirror images, plus gravity; the images' share is the walls' force
+    // (FluidWalls::imageForces). Counts the pairs.
+    void pairForcesAndGravity();
+    // Penalty contact and Coulomb friction (FluidWalls::contact), the reactions on the parts.
+    void wallContact(double dt);
+    void closingKick(double dt);  // v += dt/2 a
+    StepInfo finishStep(const StepLimit& limit);  // t += dt; the step-limit statistics
+
+    // v += dt a, then (driftDt != 0) x += driftDt v; the walls' impulse.
     void kick(double dt, double driftDt = 0.0);
-    void updateNeighbours();
     void buildNeighbourLists();
     // The listed neighbours of i as arrays, for the loops vectorised across neighbours.
     struct NeighbourList {
@@ -132,8 +147,9 @@ private:
     NeighbourList listedNeighbours(std::size_t i) const {
         return {nbr_.data() + i * nbrStride_, nbrGradFactor_.data() + i * nbrStride_, nbrCount_[i]};
     }
-    // Fluid-pair sums of the two passes (no mirror images): velocity gradient L_i and
-    // density rate of i; acceleration of i by momentum and artificial viscosity.
+    // Fluid-pair sums (no mirror images) of stressAndDensityRate: velocity gradient L_i and
+    // density rate of i; of pairForcesAndGravity: acceleration of i by momentum and
+    // artificial viscosity.
     template <bool DensityDiffusion>
     void sumFluidKinematics(std::size_t i, Mat3& L, double& drho) const;
     Vec3 sumFluidMomentum(std::size_t i) const;
@@ -149,11 +165,8 @@ private:
     // FluidWalls::forEachImageSet over i's neighbour list.
     template <bool Replay, class F>
     void forEachImageSet(std::size_t i, const mirror_wall::Plane* planes, F&& f);
-    void updateKinematics(double dt);  // velocity gradient -> stress; density rate -> rho, p
     void updatePressure();
     void updatePressure(std::size_t i);  // p, sound speed, p / rho^2 from rhoPair_
-    void computeRates();  // momentum (pressure, stress, artificial viscosity) + gravity
-    void contactWalls(double dt);
 
     SolverConfig config_;
     std::vector<MaterialParams> materials_;
@@ -164,7 +177,6 @@ private:
     SolverState state_;
     double dtContact_ = 0.0;
     bool ready_ = false;
-    std::function<void(double)> externalForces_;
     std::shared_ptr<const OutflowBoundary> outflow_;
     std::vector<std::uint8_t> outside_;    // per particle, removeOutflow's test
     std::vector<std::uint32_t> keep_;      // removeOutflow's selection

@@ -5,8 +5,9 @@
 //                candidate lists (CandidateLists.hpp), and the mirror-image plane sets they
 //                make (MirrorWall.hpp);
 //   planes, forEachImageSet, imageWallVelocity, imageForces
-//                what the two pair passes of Solver read to sum the mirror images, and
-//                where the rates pass leaves the images' force on each hit;
+//                what the two pair passes of Solver (stressAndDensityRate,
+//                pairForcesAndGravity) read to sum the mirror images, and where the second
+//                leaves the images' force on each hit;
 //   contact      the penalty contact (SurfaceContact.hpp) and Coulomb friction on the
 //                wall's whole normal push (WallFriction.hpp), with the reactions on the
 //                wall parts.
@@ -70,8 +71,8 @@ public:
         while (!((mask >> k) & 1u)) ++k;
         return wallVelocity_[i * maxHits + k];
     }
-    // The force on i from behind each of its hits (maxHits slots): the rates pass writes the
-    // mirror images' share, contact() adds the penalty and friction.
+    // The force on i from behind each of its hits (maxHits slots): Solver::pairForcesAndGravity
+    // writes the mirror images' share, contact() adds the penalty and friction.
     Vec3* imageForces(std::size_t i) { return &force_[i * maxHits]; }
 
     // The neighbour list of particle i as forEachImageSet reads it: count entries j, and
@@ -123,9 +124,10 @@ private:
 // Most neighbours have no image within the support (they lie far from the wall), so the
 // image sums run over a selection: a branch-free compaction of the listed j whose image
 // across the set lies in front of every plane and within 2h, in list order.
-// The kinematics pass makes the selections and keeps them as one bit per set and list
-// entry (Neighbours::selected); the rates pass, at the same positions, lists and planes,
-// reads them back instead of mirroring every neighbour again.
+// The first pair pass (Solver::stressAndDensityRate) makes the selections and keeps them as
+// one bit per set and list entry (Neighbours::selected); the second (pairForcesAndGravity),
+// at the same positions, lists and planes, reads them back instead of mirroring every
+// neighbour again.
 template <bool Replay, class F>
 void FluidWalls::forEachImageSet(std::size_t i, const mirror_wall::Plane* planes, const Xyz& xi, const double* X,
                                  const Neighbours& nb, double support, F&& f) const {
