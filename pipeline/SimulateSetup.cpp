@@ -10,9 +10,9 @@
 
 #include "pipeline/SimulateGeometry.hpp"
 #include "pipeline/TerrainSimulate.hpp"
+#include "solver/core/HydrostaticStart.hpp"
 #include "solver/core/ParticleFill.hpp"
 #include "solver/walls/RigidSurface.hpp"
-#include "solver/sph/Murnaghan.hpp"
 #include "core/Error.hpp"
 
 namespace sabo {
@@ -460,11 +460,8 @@ solver::Solver buildSolver(const SimulationCase& sc, bool fillParticles) {
             if (drums.keeps(fill.x[i], 0.5 * L0)) P.add(fill.x[i], fill.v[i], fill.m[i], fill.rho[i], fill.material[i]);
         double top = -std::numeric_limits<double>::infinity();
         for (std::size_t i = first; i < P.size(); ++i) top = std::max(top, P.x[i].dot(up) + 0.5 * L0);
-        for (std::size_t i = first; i < P.size(); ++i) {
-            P.v[i] = b.velocity;
-            // Hydrostatic start (PHYSICS.md 2: Murnaghan inverted at p = rho0 |g| depth).
-            if (b.hydrostatic) P.rho[i] = solver::murnaghan::density(mat.rho0 * gNorm * (top - P.x[i].dot(up)), mat);
-        }
+        for (std::size_t i = first; i < P.size(); ++i) P.v[i] = b.velocity;
+        if (b.hydrostatic) solver::setHydrostatic(P, first, P.size(), mat, gNorm, up, top);
     }
     std::vector<std::string> blockKey;
     for (const auto& b : sc.fluids) blockKey.push_back(b.key);

@@ -9,8 +9,8 @@
 
 #include "pipeline/SimulateGeometry.hpp"
 #include "pipeline/TerrainCase.hpp"
+#include "solver/core/HydrostaticStart.hpp"
 #include "solver/io/Hdf5.hpp"
-#include "solver/sph/Murnaghan.hpp"
 #include "core/Error.hpp"
 
 namespace sabo {
@@ -157,11 +157,11 @@ void addSeededFluid(solver::Particles& p, const SeededFluid& f, const solver::Ma
         it->second = std::max(it->second, x.z());
     }
     p.reserve(p.size() + f.positions.size());
-    for (const Vec3& x : f.positions) {
-        const double depth = top.at({x.x(), x.y()}) + 0.5 * L0 - x.z();
-        const double rho = f.hydrostatic ? solver::murnaghan::density(material.rho0 * g * depth, material) : material.rho0;
-        p.add(x, Vec3::Zero(), mass, rho, f.material);
-    }
+    const std::size_t first = p.size();
+    for (const Vec3& x : f.positions) p.add(x, Vec3::Zero(), mass, material.rho0, f.material);
+    if (f.hydrostatic)  // below the top of its lattice column
+        solver::setHydrostatic(p, first, p.size(), material, g, Vec3::UnitZ(),
+                               [&](std::size_t i) { return top.at({p.x[i].x(), p.x[i].y()}) + 0.5 * L0; });
 }
 
 void writeGrains(const fs::path& dir, const TerrainRun& run) {

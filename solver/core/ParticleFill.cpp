@@ -3,8 +3,6 @@
 #include <algorithm>
 #include <cmath>
 
-#include "solver/sph/Murnaghan.hpp"
-
 namespace sabo::solver {
 
 std::size_t fillBox(Particles& p, const Vec3& lo, const Vec3& hi, double L0, int dim, int materialIndex,
@@ -23,14 +21,6 @@ std::size_t fillBox(Particles& p, const Vec3& lo, const Vec3& hi, double L0, int
                       material.rho0, materialIndex);
             }
     return p.size() - before;
-}
-
-void setHydrostatic(Particles& p, int materialIndex, const MaterialParams& material, double zSurface, double g) {
-    for (std::size_t i = 0; i < p.size(); ++i) {
-        if (p.material[i] != materialIndex) continue;
-        const double depth = std::max(0.0, zSurface - p.x[i].z());
-        p.rho[i] = murnaghan::density(material.rho0 * g * depth, material);
-    }
 }
 
 }  // namespace sabo::solver

@@ -10,6 +10,7 @@
 #include <omp.h>
 
 #include "solver/CoupledSolver.hpp"
+#include "solver/core/HydrostaticStart.hpp"
 #include "solver/core/ParticleFill.hpp"
 #include "solver/dem/GrainFill.hpp"
 
@@ -32,7 +33,7 @@ int main(int argc, char** argv) {
     water.c0 = 10.0 * std::sqrt(2 * g * H);
     Solver sph(c, {water});
     fillBox(sph.particles(), {0, 0, 0}, {a, W, H}, L0, 3, 0, water);
-    setHydrostatic(sph.particles(), 0, water, H, g);
+    setHydrostatic(sph.particles(), 0, sph.particles().size(), water, g, Vec3::UnitZ(), H);
     dem::DemParams dp;
     dp.normk = -1.0e3;  // paper's lab-test stiffness
     dp.wall.stiffness = 1.0e3;

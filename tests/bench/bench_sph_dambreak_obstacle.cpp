@@ -21,6 +21,7 @@
 #include <vector>
 
 #include "solver/Solver.hpp"
+#include "solver/core/HydrostaticStart.hpp"
 #include "solver/core/ParticleFill.hpp"
 
 using namespace sabo::solver;
@@ -47,7 +48,7 @@ Result run(double dp, bool reference, double tEnd, std::int64_t maxSteps, int th
     // Column sized to whole particle counts, so no particle starts inside a wall's radius.
     auto fit = [&](double extent) { return std::floor(extent / dp + 1e-9) * dp; };
     fillBox(s.particles(), {0, 0, 0}, {fit(0.4), fit(0.67), fit(0.3)}, dp, 3, 0, water);
-    setHydrostatic(s.particles(), 0, water, fit(0.3), 9.81);
+    setHydrostatic(s.particles(), 0, s.particles().size(), water, 9.81, Vec3::UnitZ(), fit(0.3));
     s.addWalls(openBox({0, 0, 0}, {1.6, 0.67, 0.4}, 3, "tank "), "tank");
     s.addWalls(solidBox({0.9, 0.275, 0.0}, {1.02, 0.395, 0.45}, "obstacle"), "obstacle");
     s.initialize();

@@ -11,6 +11,7 @@
 
 #include "TestSupport.hpp"
 #include "solver/Solver.hpp"
+#include "solver/core/HydrostaticStart.hpp"
 #include "solver/core/ParticleFill.hpp"
 
 namespace sabo::test {
@@ -80,7 +81,8 @@ struct DamBreak2D {
         : a(a_), L0(a_ / cellsAcross), c0(c0Factor * std::sqrt(2.0 * 9.81 * n2 * a_)),
           solver(config(a_ / cellsAcross, noSlip, alpha), {water(c0Factor * std::sqrt(2.0 * 9.81 * n2 * a_))}) {
         solver::fillBox(solver.particles(), {0, 0, 0}, {a, 0, n2 * a}, L0, 2, 0, solver.materials()[0]);
-        solver::setHydrostatic(solver.particles(), 0, solver.materials()[0], n2 * a, 9.81);
+        solver::setHydrostatic(solver.particles(), 0, solver.particles().size(), solver.materials()[0], 9.81,
+                               solver::Vec3::UnitZ(), n2 * a);
         solver.addWalls(solver::openBox({0, -L0, 0}, {length, L0, 2.0 * n2 * a}, 2), "tank");
         solver.initialize();
     }
@@ -109,7 +111,8 @@ struct DamBreak3D {
         : a(a_), L0(a_ / cellsAcross),
           solver(config(a_ / cellsAcross, noSlip, alpha), {DamBreak2D::water(c0Factor * std::sqrt(2.0 * 9.81 * n2 * a_))}) {
         solver::fillBox(solver.particles(), {0, 0, 0}, {a, width, n2 * a}, L0, 3, 0, solver.materials()[0]);
-        solver::setHydrostatic(solver.particles(), 0, solver.materials()[0], n2 * a, 9.81);
+        solver::setHydrostatic(solver.particles(), 0, solver.particles().size(), solver.materials()[0], 9.81,
+                               solver::Vec3::UnitZ(), n2 * a);
         solver.addWalls(solver::openBox({0, 0, 0}, {length, width, 2.0 * n2 * a}, 3), "tank");
         solver.initialize();
     }

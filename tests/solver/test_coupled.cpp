@@ -8,6 +8,7 @@
 
 #include "TestSupport.hpp"
 #include "solver/CoupledSolver.hpp"
+#include "solver/core/HydrostaticStart.hpp"
 #include "solver/core/ParticleFill.hpp"
 #include "solver/dem/GrainFill.hpp"
 #include "solver/io/Checkpoint.hpp"
@@ -34,7 +35,7 @@ std::unique_ptr<CoupledSolver> tank(double side, double depth, double L0, double
     water.c0 = 10.0 * std::sqrt(2.0 * g * depth) + 5.0;
     Solver sph(c, {water});
     fillBox(sph.particles(), {0, 0, 0}, {side, side, depth}, L0, 3, 0, water);
-    setHydrostatic(sph.particles(), 0, water, depth, g);
+    setHydrostatic(sph.particles(), 0, sph.particles().size(), water, g, Vec3::UnitZ(), depth);
     dem::DemParams dp;
     dp.normk = -1e3;  // the paper's lab stiffness, N/m
     dp.wall.stiffness = 1e3;

@@ -57,7 +57,7 @@ constexpr double L0 = 0.2;
 // Slurry filling [0, W]^2 x [0, H] at hydrostatic density.
 void fillSlurry(Solver& s, double W, double H) {
     fillBox(s.particles(), {0, 0, 0}, {W, W, H}, L0, 3, 0, slurry());
-    setHydrostatic(s.particles(), 0, slurry(), H, 9.81);
+    setHydrostatic(s.particles(), 0, s.particles().size(), slurry(), 9.81, Vec3::UnitZ(), H);
 }
 
 // The same in an open box W x W x 2 W (free slip); the caller adds what else it needs,

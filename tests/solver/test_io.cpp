@@ -11,6 +11,7 @@
 
 #include "TestSupport.hpp"
 #include "solver/Solver.hpp"
+#include "solver/core/HydrostaticStart.hpp"
 #include "solver/core/ParticleFill.hpp"
 #include "solver/io/Checkpoint.hpp"
 #include "solver/io/Hdf5.hpp"
@@ -83,7 +84,7 @@ Solver damBreakSolver() {
 Solver filledDamBreak() {
     Solver s = damBreakSolver();
     fillBox(s.particles(), {0, 0, 0}, {0.05, 0, 0.1}, kL0, 2, 0, s.materials()[0]);
-    setHydrostatic(s.particles(), 0, s.materials()[0], 0.1, 9.81);
+    setHydrostatic(s.particles(), 0, s.particles().size(), s.materials()[0], 9.81, Vec3::UnitZ(), 0.1);
     s.initialize();
     return s;
 }

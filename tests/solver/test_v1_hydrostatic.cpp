@@ -22,7 +22,7 @@ TEST_CASE("V1 hydrostatic column: pressure within 2% of rho g z", "[validation][
     water.c0 = 10.0 * std::sqrt(2.0 * g * H);
     Solver s(cfg, {water});
     fillBox(s.particles(), {0, 0, 0}, {W, 0, H}, L0, 2, 0, water);
-    setHydrostatic(s.particles(), 0, water, H, g);
+    setHydrostatic(s.particles(), 0, s.particles().size(), water, g, Vec3::UnitZ(), H);
     s.addWalls(openBox({0, -L0, 0}, {W, L0, 2 * H}, 2), "box");
     s.initialize();
 

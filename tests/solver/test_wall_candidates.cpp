@@ -17,7 +17,7 @@ solver::Particles columnOnFloor(int divisions, int steps) {
     const double L0 = 0.025, side = 0.2;
     solver::Solver s(test::DamBreak3D::config(L0, false, 0.1), {test::DamBreak2D::water(10.0 * std::sqrt(2.0 * 9.81 * side))});
     solver::fillBox(s.particles(), {0, 0, 0}, {side, side, side}, L0, 3, 0, s.materials()[0]);
-    solver::setHydrostatic(s.particles(), 0, s.materials()[0], side, 9.81);
+    solver::setHydrostatic(s.particles(), 0, s.particles().size(), s.materials()[0], 9.81, Vec3::UnitZ(), side);
     s.addWalls(test::planeSurface(Vec3(0.1, 0.1, 0.0), Vec3::UnitX(), Vec3::UnitY(), 0.3, divisions, "floor"), "floor");
     s.initialize();
     for (int k = 0; k < steps; ++k) s.step();

@@ -11,6 +11,7 @@
 #include <iostream>
 
 #include "solver/Solver.hpp"
+#include "solver/core/HydrostaticStart.hpp"
 #include "solver/core/ParticleFill.hpp"
 
 using namespace sabo;
@@ -61,7 +62,7 @@ Slide slide(const solver::ContactParams& contact, double v0 = 0.0) {
     m.yield_stress = 1.0e5;   // Pa, 60 x the largest stress (rho g H = 1.6 kPa): no yield
     solver::Solver s(c, {m});
     solver::fillBox(s.particles(), {0, 0, 0}, {0.4, 0, 0.1}, L0, 2, 0, m);
-    solver::setHydrostatic(s.particles(), 0, m, 0.1, g * std::cos(theta));
+    solver::setHydrostatic(s.particles(), 0, s.particles().size(), m, g * std::cos(theta), Vec3::UnitZ(), 0.1);
     for (Vec3& v : s.particles().v) v.x() = v0;
     s.addWalls(solver::openBox({-1.0, -L0, 0}, {3.0, L0, 1.0}, 2), "floor");
     s.initialize();
