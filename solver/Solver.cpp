@@ -1,7 +1,5 @@
 #include "solver/Solver.hpp"
 
-#include "solver/Step.hpp"
-
 #include <algorithm>
 #include <cmath>
 #include <fmt/format.h>
@@ -9,6 +7,7 @@
 #include <omp.h>
 #include <spdlog/spdlog.h>
 
+#include "solver/Step.hpp"
 #include "solver/sph/ArtificialViscosity.hpp"
 #include "solver/sph/BinghamViscosity.hpp"
 #include "solver/sph/Continuity.hpp"
@@ -20,8 +19,6 @@
 #include "solver/sph/Murnaghan.hpp"
 #include "solver/sph/VelocityGradient.hpp"
 #include "solver/walls/MirrorWall.hpp"
-#include "solver/walls/SurfaceContact.hpp"
-#include "solver/walls/WallFriction.hpp"
 #include "core/Error.hpp"
 
 namespace sabo::solver {
@@ -165,9 +162,8 @@ StepLimit Solver::chooseTimeStep() const {
         const MaterialParams& mat = materials_[P.material[i]];
         double c = soundSpeed_[i];  // updatePressure's, for this very density
         // At the pair density, like the sound speed (DensityFloor.hpp): a lone particle's
-        // continuity density falls towards 0 and below (the Yohutagawa splash over the
-        // check dam reached 0.13 kg/m^3, then -1.3), which took the shear-wave speed
-        // sqrt(4 G / 3 rho) to 7.8 km/s and cut the step 20-fold (or to NaN, ignored).
+        // continuity density falls towards 0 and below, which would take the shear-wave
+        // speed sqrt(4 G / 3 rho) without bound and cut the step (or to NaN, ignored).
         const double rho = rhoPair_[i];
         if (mat.model == MaterialModel::ElasticPlasticHydro)  // shear waves stiffen the solid
             c = std::sqrt(c * c + 4.0 / 3.0 * mat.shear_modulus / rho);
@@ -205,7 +201,7 @@ void Solver::updateNeighbours() {
 }
 
 // One cell search per step: both pair passes then walk these lists (the cell search
-// visits ~2.5 candidates per neighbour). Each particle owns a fixed-stride slot range, so
+// visits several candidates per neighbour). Each particle owns a fixed-stride slot range, so
 // the lists (in cell order, j = i included for its mirror image) do not depend on threads.
 void Solver::buildNeighbourLists() {
     const Particles& P = particles_;

@@ -63,8 +63,7 @@ public:
     // Each particle's volume m / rho_pair, m^3 (after initialize() or resume()): the volume
     // it stands for in the pair terms, so the outputs (flow depth, deposits, snapshots'
     // "volume") count a thinned particle of the density floor (DensityFloor.hpp) as the
-    // liquid it is, not as m / rho -- 33 times its liquid volume at 0.03 rho0, which made
-    // the Yohutagawa flow-depth map report a 4,410 m depth.
+    // liquid it is, not as m / rho, which overstates it by rho_cut / rho.
     std::vector<double> particleVolumes() const;
 
     // Adds rigid walls; their parts are appended to partNames(). Returns the global index

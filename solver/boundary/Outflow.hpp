@@ -4,9 +4,8 @@
 // and DEM grains found outside it are removed from the run (Solver, DemStepper: the arrays
 // are compacted, so they no longer cost anything) and their mass, volume and number are
 // added to an OutflowTally, so that released = in the model + outflow, exactly, per phase.
-// Without it they fall for ever beside the terrain (nothing is under them), reach hundreds
-// of m/s and cut the step until the run diverges (the free-slip Yohutagawa runs at 84.8 and
-// 109.5 s).
+// Without it they fall for ever beside the terrain (nothing is under them), ever faster,
+// and cut the step until the run diverges.
 //
 // The rule (any that is set): a point is out when
 //   - footprint: its plan position (x, y) is not over the footprint (PlanFootprint: the

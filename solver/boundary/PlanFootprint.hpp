@@ -3,8 +3,8 @@
 // (projected onto the x-y plane), binned for a fast point query. Whether a point lies
 // over a terrain is whether its (x, y) falls inside one of the terrain mesh's triangles:
 // build-terrain meshes the outline of the DEM's valid cells (mesh/TerrainMesh.hpp,
-// corner-cut, any shape and with holes; the Yohutagawa DEM is a rectangle less 886 nodata
-// cells outside the points' hull), so the footprint is not the DEM's bounding box.
+// corner-cut, any shape and with holes: a DEM interpolated from scattered points has no
+// data outside their hull), so the footprint is not the DEM's bounding box.
 // Triangles seen edge-on from above (walls, the faces of a structure's sides) cover no
 // area and are left out.
 #include <cstdint>
@@ -37,8 +37,7 @@ private:
     std::vector<std::uint32_t> binStart_, binTri_;
     // Per bin: wholly inside (1) or wholly outside (2) the footprint, or crossed by its outline
     // (0: the triangles are tested). Most queries (a flow far from the model's edge, material
-    // long gone) end at the bin: on the Yohutagawa terrain (126,825 triangles) testing a bin's
-    // triangles took ~590 ns per random query.
+    // long gone) end at the bin, without testing its triangles.
     std::vector<std::uint8_t> binKind_;
     bool containsByTriangles(std::size_t bin, double x, double y) const;
     void classifyBins(const TriangleSurface& s, const std::vector<std::uint32_t>& kept);

@@ -13,8 +13,8 @@ namespace sabo::solver::coupling {
 
 // The porosity sum takes mulAdd (core/MulAdd.hpp): one rounding per term where the CPU has
 // FMA, as GCC compiled the grid walk this loop replaced; in this tight loop its FMA-chain
-// tuning for Zen (-mtune) splits the chain into a multiply and an add instead, which changed
-// the last bit of ~30% of the porosities. Explicit, the results stay those of before.
+// tuning for Zen (-mtune) splits the chain into a multiply and an add instead, which changes
+// the last bit of many porosities. Explicit, the results stay those of before.
 
 std::optional<PressureGradient> pressureGradientNamed(std::string_view name) {
     if (name == "shepard_difference") return PressureGradient::ShepardDifference;
@@ -32,7 +32,7 @@ void sampleFluidAtGrains(const Particles& fluid, const KernelPairs& pairs, const
     out.velocity.assign(n, Vec3::Zero());
     out.gradP.assign(n, Vec3::Zero());
     const bool linearFit = params.pressure_gradient == PressureGradient::LinearFit;
-    // Each SPH particle is a neighbour of many grains (up to ~30 at the Yohutagawa main resolution).
+    // Each SPH particle is a neighbour of many grains (tens at a terrain case's resolution).
     std::vector<double>& volume = out.fluidVolume;
     volume.resize(fluid.size());
     forEachParticle(fluid.size(), [&](std::size_t a) { volume[a] = fluid.m[a] / rhoA[a]; });

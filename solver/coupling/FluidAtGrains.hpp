@@ -38,10 +38,9 @@ std::optional<PressureGradient> pressureGradientNamed(std::string_view name);
 // neighbours' positions about their mean, r that of p with position) where the neighbours
 // span the kernel -- C's least eigenvalue at least kFitSpan times its largest and the
 // Shepard sum at least kFitShepard -- and the Shepard difference elsewhere (a thin sheet, a
-// front of a few particles), where the plain fit threw the Yohutagawa grains. The same fit
-// as LinearFit's 4 x 4 solve (its Schur complement), computed from the 3 x 3 moments: in
-// bench_dem_coupling that took 18-20 ms of sampling against 32 ms for the gate on the 4 x 4
-// moments plus their LU solve (5,000 grains, 1 thread).
+// front of a few particles), where the plain fit's gradient is ill-conditioned and throws
+// the grains. The same fit as LinearFit's 4 x 4 solve (its Schur complement), computed from
+// the 3 x 3 moments: faster than the gate on the 4 x 4 moments plus their LU solve.
 inline constexpr double kFitSpan = 0.25;
 inline constexpr double kFitShepard = 0.5;
 
@@ -76,8 +75,8 @@ inline double lonePorosity(const Kernel& kernel, double diameter) {
 // fluidRho: the densities rho_a of the volumes m_a/rho_a and of the sampled density, one per
 // fluid particle; null: fluid.rho. A run passes the solver's pair densities
 // (Solver::pairDensities, DensityFloor.hpp): a lone splash particle's continuity density
-// falls through 0, and with it the Yohutagawa grain flying over the check dam summed
-// S_k = -2.0 ... -0.02 (0.23 with the floor) and got a drag and a reaction of 1/S_k (66.2 s).
+// falls through 0, and with it a grain's Shepard sum S_k, which would give the grain a drag
+// and the fluid a reaction of 1/S_k.
 void sampleFluidAtGrains(const Particles& fluid, const KernelPairs& pairs, const dem::Grains& grains,
                          const KernelPairs& grainPairs, const Kernel& kernel, const std::vector<double>& muOfMaterial,
                          const SamplingParams& params, FluidAtGrains& out, const std::vector<double>* fluidRho = nullptr);

@@ -28,8 +28,8 @@ void grainFluidForces(const dem::Grains& grains, const FluidAtGrains& fluid, con
 // (m/s^2, one per fluid particle), over the pairs the sampling used. Each fluid particle sums
 // its grains in grainGrid's cell order (grainGrid: built on grains.x), the same for any thread
 // count; `sum` is scratch (resized to the fluid). The scatter runs on one thread: one pass
-// over the pairs with their kernel values, cheaper than the ~150 grain candidates per fluid
-// particle a grid walk from the fluid side tested.
+// over the pairs with their kernel values, cheaper than the many grain candidates per fluid
+// particle a grid walk from the fluid side tests.
 // fluidRho: the densities the sampling used (sampleFluidAtGrains; null: fluid.rho).
 void addReactionToFluid(const Particles& fluid, const KernelPairs& pairs, const CellGrid& grainGrid,
                         const FluidAtGrains& sampled, const std::vector<Vec3>& force, std::vector<Vec3>& sum,

@@ -4,9 +4,9 @@
 // coupling (PHYSICS.md section 4) uses two per step: the SPH particles around each grain
 // (within 2 h_c: the fluid sampling, FluidAtGrains, and the reaction on the fluid,
 // GrainFluidForces, share it) and the grains around each grain (the porosity sum).
-// Before, the sampling walked the grid for each grain twice (sums, then the pressure
-// gradient) and the reaction walked the grain grid from each of the 11,000 fluid particles
-// again: at the Yohutagawa main resolution ~300 fluid particles per grain, 31% of a step.
+// Without them the sampling walks the grid for each grain twice (sums, then the pressure
+// gradient) and the reaction walks the grain grid from each fluid particle again: with
+// hundreds of fluid particles per grain, a large share of a step.
 // A point's pairs are listed in the order CellGrid::forEachNear visits them (cell-sorted),
 // with the same distance test, so sums over them equal a walk of the grid bit for bit; the
 // candidates come from the grid's cell-sorted position copies (CellGrid::collectNear,

@@ -202,9 +202,9 @@ int DemStepper::advance(double dt, int substeps) {
         n = std::isfinite(c) ? std::max(1, static_cast<int>(std::ceil(dt / c * (1.0 - 1e-12)))) : 1;
     }
     const double h = dt / n;
-    // The soft constraint's sub-step (SoftConstraintStep.hpp): with h itself, a 20-fold cut
-    // of the SPH step gave the grains resting on the terrain 400 times their wall stiffness
-    // at unchanged overlap.
+    // The soft constraint's sub-step (SoftConstraintStep.hpp): with h itself, a sudden cut
+    // of the SPH step would stiffen the walls under the grains resting on the terrain as
+    // 1 / h^2 at unchanged overlap.
     contactSubstep_ = soft_constraint::nextStep(contactSubstep_, h);
     if (!forcesValid_) {  // first pass: no old rate to predict the velocities with
         vNow_ = grains_.v;
@@ -236,7 +236,7 @@ void DemStepper::kick(double h) {
 // The closing half-kick of one leapfrog step and the opening one of the next are a single
 // kick; it is fused with the drift, the velocity prediction of GrainContact.hpp and the
 // largest displacement since the last neighbour build into one pass, because each parallel
-// region costs a barrier (they dominated the step on a loaded 2-core machine).
+// region costs a barrier (on a loaded machine, a wait for a descheduled thread).
 double DemStepper::kickDrift(double kickH, double h) {
     Grains& G = grains_;
     const Vec3 g = params_.gravity;
@@ -264,8 +264,8 @@ void DemStepper::rebuildNeighboursIfNeeded(double moved2) {
     if (!rebuild || G.size() == 0) return;
     grid_.build(G.x, 2.0 * rMax_ + skin_);
     // Verlet lists: every j within R_i + R_j + skin now stays a candidate until some grain has
-    // moved skin/2, so the force pass tests ~6 candidates per grain instead of the ~35 in
-    // the 27 cells (2x faster in bench_dem, 1 thread). Filled in grid order: deterministic.
+    // moved skin/2, so the force pass tests a few candidates per grain instead of every grain
+    // in the 27 cells. Filled in grid order: deterministic.
     const std::size_t n = G.size();
     neighbourStart_.assign(n + 1, 0);
     auto visit = [&](std::size_t i, auto&& take) {

@@ -33,8 +33,8 @@ struct ContactKinematics {
     // `drift` holds the mid-step velocities that moved the grains (the tangential spring
     // grows by exactly this displacement), `now` the velocities predicted at the force
     // time, v + h/2 a_old, which the dashpots and rolling resistance use. Damping with the
-    // mid-step velocity instead lags by h/2 and under-predicts e by 7 % at zeta 0.5 with
-    // t_c/20 steps (our measurement, tests/solver/test_dem_contacts.cpp).
+    // mid-step velocity instead lags by h/2 and under-predicts the restitution coefficient e
+    // (tests/solver/test_dem_contacts.cpp checks e against the model's).
     PairVelocities drift, now;
 };
 

@@ -1,12 +1,12 @@
 #pragma once
 // Runs f(i) for every grain index in [0, n), OpenMP-parallel once n is large enough to
-// pay for a parallel region: a DEM sub-step on a handful of grains is a few microseconds,
-// and waking the thread team for it cost us 20 ms per step on a loaded machine (perf:
-// libgomp barrier). Chunks are handed out dynamically: the work per index is very uneven
-// on a terrain run (only the grains under the slurry, and the fluid particles over the
-// grains, sample anything), and a static split left one thread waiting (14% of a Yohutagawa
-// step in libgomp once the slurry reached the bed). Each f(i) writes only index i's
-// outputs, so the result depends neither on the thread count nor on the schedule.
+// pay for a parallel region: a DEM sub-step on a handful of grains is short, and waking the
+// thread team for it (a libgomp barrier, on a loaded machine a wait for a descheduled
+// thread) costs far more. Chunks are handed out dynamically: the work per index is very
+// uneven on a terrain run (only the grains under the slurry, and the fluid particles over
+// the grains, sample anything), and a static split leaves one thread waiting. Each f(i)
+// writes only index i's outputs, so the result depends neither on the thread count nor on
+// the schedule.
 #include <cstdint>
 
 namespace sabo::solver::dem {

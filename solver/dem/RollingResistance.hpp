@@ -9,7 +9,7 @@
 // While a grain rolls the spring sits at the cap, so M_r is the constant torque
 // -mu_r R_eff F_n w_rel/|w_rel| of PHYSICS.md; at rest the spring holds it still. The pure
 // constant torque (Ai's model A) has no equilibrium at w_rel = 0: its sign flips every step
-// and a poured heap never came to rest in our runs (grains kept 1-6 cm/s), as Ai et al. report.
+// and a poured heap never comes to rest, as Ai et al. report.
 #include <algorithm>
 
 #include "solver/core/Vec3.hpp"

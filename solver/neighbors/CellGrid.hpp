@@ -181,12 +181,12 @@ private:
 // Gather-style pair loops put the neighbour walk inside f, each i writing only its own
 // outputs, so results do not depend on the thread count.
 // Below parallelMinParticles the loop runs on the calling thread: a parallel region costs
-// a barrier, and on a loaded machine a barrier waits for a descheduled thread (ms), which
-// made an 800-particle test take minutes. Results are identical either way.
+// a barrier, and on a loaded machine a barrier waits for a descheduled thread (ms), far
+// longer than a small loop. Results are identical either way.
 constexpr std::int64_t parallelMinParticles = 4096;
 
 // Chunks are handed out dynamically: on a shared machine a static split waits for the
-// thread whose core is busy (2 threads ran slower than 1). Each i is computed the same
+// thread whose core is busy. Each i is computed the same
 // way whichever thread takes it, so results stay independent of the schedule.
 template <class F>
 void forEachParticle(std::size_t n, F&& f) {

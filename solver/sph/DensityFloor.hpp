@@ -7,25 +7,23 @@
 // the density at which the Murnaghan EOS reaches the cut-off p_cut (rho0 for the slurry's
 // p_cut = 0). rho itself, the continuity variable, is left as it is: the pressure is the
 // same (p(rho) = p_cut for every rho < rho_cut), the sound speed is the liquid's
-// (c0 (rho/rho0)^3 fell to 1e-4 c0 at 0.03 rho0, which switched the artificial viscosity
-// off for exactly the sparse, fast particles at a thin front, and went negative with rho).
+// (c0 (rho/rho0)^3 falls towards 0 with rho, which would switch the artificial viscosity
+// off for exactly the sparse, fast particles at a thin front, and goes negative with rho).
 // Why: the continuity equation integrates exactly to
 //   rho_i(t) - sum_j m_j W_ij(t) = rho_i(0) - sum_j m_j W_ij(0)
 // (d/dt W_ij = v_ij . grad_i W_ij), so a particle that separates from the bulk keeps
 // rho_i(0) - sum_{j != i} m_j W_ij(0): about 0.3 rho0 for one from the interior
-// (h = 1.05 L0, cubic spline), down to 3% of rho0 on the Yohutagawa splash. That number is
+// (h = 1.05 L0, cubic spline), and a few percent of rho0 in a splash. That number is
 // right as geometry (its pressure stays p_cut until it has its neighbours back, and it
 // returns to rho0 when it does), but not as the slurry's own density: a liquid at or above
 // its cut-off pressure does not expand (the slurry carries no tension: the gap between
 // separating particles is air, not thinner slurry). Used as a density, it makes the
-// particle push with (1/0.03)^2 ~ 1000 times its stress and count 33 times its volume in
-// its neighbours' velocity gradient when it meets the bulk again: the no-slip Yohutagawa
-// runs diverged that way. Clamping rho itself instead (rho <- max(rho, rho_cut)) was tried
-// and rejected: it forgets the gap, so the particle is compressed as soon as it touches
-// anything again, and every stretch-and-recompress cycle adds energy (the coarse no-slip
-// terrain run sped up from 8 to 26 m/s rms in 25 s; the 2D dam-break fronts of V2 moved
-// 1.5-1.7 points further from the experiments and the c0 = 10 vs 20 x v difference grew
-// from 0.58% to 1.93%). Because p = p_cut wherever rho < rho_cut, p/rho^2 changes only
+// particle push with (rho0/rho)^2 times its stress and count rho0/rho times its volume in
+// its neighbours' velocity gradient when it meets the bulk again, which can make a run
+// diverge. Clamping rho itself instead (rho <- max(rho, rho_cut)) is worse: it forgets the
+// gap, so the particle is compressed as soon as it touches anything again, and every
+// stretch-and-recompress cycle adds energy (a terrain run speeds up, the dam-break fronts
+// of V2 move away from the experiments). Because p = p_cut wherever rho < rho_cut, p/rho^2 changes only
 // by the floor in the denominator, and momentum stays exactly conserved (the pair terms
 // stay antisymmetric: both particles of a pair use the same two pair densities).
 #include <algorithm>

@@ -2,7 +2,7 @@
 // Mirror particles behind rigid walls (our addition to the penalty contact of PHYSICS.md
 // section 5). Without them a particle within 2h of a wall misses the neighbours behind
 // it: the pressure sum pushes it into the wall, the penalty holds only the first layer,
-// and the near-wall pressure is wrong by tens of percent (V1 fails).
+// and the near-wall pressure is wrong (the hydrostatic column of V1 fails).
 //
 // Each neighbour j of particle i (and i itself) in front of the wall plane nearest to i
 // gets an image across that plane (Colagrossi & Landrini 2003, J. Comput. Phys.

@@ -100,10 +100,10 @@ bool RigidSurface::hitTriangle(const Vec3& p, int t, double radius, SurfaceHit& 
         case TriangleFeature::VertexC: pseudo = &vertexNormal_[tri[2]], rim = nodeOnRim_[tri[2]]; break;
     }
     // A point whose closest feature is on the model's edge lies beyond the terrain, which
-    // has no inside there: never behind it. (The pseudo-normal test called a point beyond
+    // has no inside there: never behind it. (The pseudo-normal test calls a point beyond
     // the terrain's edge and below its plane penetrated, as deep as its distance from the
-    // edge, and the penalty threw the Yohutagawa particles that left the DEM over its south
-    // edge back at 280-510 m/s.) A container's wall tops keep the test: water running up a
+    // edge, and the penalty would throw the particles that leave over the edge back at
+    // speeds far beyond the flow's.) A container's wall tops keep the test: water running up a
     // wall above its top is held in, and once outside a one-sided wall it would be thrown
     // back through it (V5's open tank).
     const bool behind = !rim && d.dot(*pseudo) < 0.0;
@@ -116,8 +116,8 @@ bool RigidSurface::hitTriangle(const Vec3& p, int t, double radius, SurfaceHit& 
 }
 
 // Edge pseudo-normals pair each triangle edge with its twin through a sort of the edge
-// keys (a std::map over 80k triangles was 5% of a short Yohutagawa run); each edge's sum
-// adds its faces' normals in ascending triangle order, as the map did.
+// keys (a std::map of the edges costs far more on a terrain mesh); each edge's sum adds its
+// faces' normals in ascending triangle order, as a map would.
 void RigidSurface::buildPseudoNormals() {
     const std::size_t nt = mesh_.triangles.size();
     vertexNormal_.assign(mesh_.nodes.size(), Vec3::Zero());

@@ -121,9 +121,9 @@ private:
     // the plane or the bounding sphere alone: on a terrain it tells the triangle under p
     // from its coplanar neighbours.
     double lowerBound2(const Vec3& p, int t) const;
-    // lowerBound2 of the n triangles t[0 .. n) to out, 8 at a time (where the query spent
-    // three quarters of its time, one triangle at a time). Vectorised, its rounding may differ
-    // from the scalar call's in the last bit: the margins of reach2 cover that.
+    // lowerBound2 of the n triangles t[0 .. n) to out, 8 at a time (the query's hot loop).
+    // Vectorised, its rounding may differ from the scalar call's in the last bit: the
+    // margins of reach2 cover that.
     void lowerBounds2(const Vec3& p, const std::uint32_t* t, int n, double* out) const;
     // The squared reach that keeps round-off from skipping a triangle at distance d.
     static double reach2(double d) {

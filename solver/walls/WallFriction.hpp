@@ -3,9 +3,8 @@
 // mu"): |F_t| <= mu N against the tangential slip velocity, N the wall's whole normal push
 // on the particle. With mirror-image walls (MirrorWall.hpp) most of that push is the
 // images' pressure, not the penalty spring, which only acts inside r_c: a coefficient
-// applied to the penalty alone gave the Yohutagawa slurry an effective basal friction of
-// about 0.08 for mu = 0.25 (probes' terrain force, L0 2 m). Capped at the force that
-// stops the slip within one step (m |v_t| / dt) so it never reverses it.
+// applied to the penalty alone gives an effective basal friction far below mu. Capped at
+// the force that stops the slip within one step (m |v_t| / dt) so it never reverses it.
 //
 // mu may weaken with the slip speed v (Lucas, Mangeney & Ampuero 2014, "Frictional
 // velocity-weakening in landslides on Earth and on other planetary bodies", Nat. Commun.

@@ -1,4 +1,4 @@
-// The solver's per-particle wall candidate lists (Solver::findWallHits) against the
+// The solver's per-particle wall candidate lists (FluidWalls::findHits) against the
 // plane they stand for: a water column on a floor meshed as 2 triangles and as 18,432
 // (each particle near it then has ~1,000 triangles in reach, far beyond the lists' first
 // capacity: the overflow fallback to the bins and the doubling of the lists run) must move
