@@ -35,7 +35,6 @@ public:
     // Adds a surface, binned for the mirror images' reach `support` (2h) and the candidate
     // lists' skin. Returns the global index of its first part.
     int add(TriangleSurface surface, double support, const std::string& where);
-    const WallSet& surfaces() const { return walls_; }
     const std::vector<std::string>& partNames() const { return walls_.partNames(); }
 
     // Before the first step (initialize, resume) with n particles: the lists are made afresh.

@@ -43,7 +43,7 @@ TEST_CASE("hydrostatic start: p = rho0 g depth below one surface, along a tilted
     for (std::size_t i = last; i < p.size(); ++i) CHECK(p.rho[i] == m.rho0);
 }
 
-TEST_CASE("hydrostatic start: a surface per column; above it the density stays rho0", "[hydrostatic]") {
+TEST_CASE("hydrostatic start: a surface per column, and rho0 above it", "[hydrostatic]") {
     const MaterialParams m = slurry();
     const double g = 9.81, L0 = 0.1;
     Particles p;
