@@ -1,58 +1,131 @@
 // The case-file parameters of `pipeline analyse` (README's case-file reference is
 // generated from them). Field observations are optional: without them the report
 // simply has no field column.
+#include "pipeline/AnalyseParameters.hpp"
+
 #include "pipeline/Analyse.hpp"
+#include "pipeline/MeasureParameters.hpp"
+#include "core/Error.hpp"
+
+#include <fmt/format.h>
 
 #include <limits>
 
 namespace sabo {
 
+using analysis::AnalysisSettings;
+using analysis::TakahashiParams;
+
+const ParamGroup<AnalysisSettings, ZoneSet>& analysisParameters() {
+    static const auto g = declare<AnalysisSettings, ZoneSet>("analyse", [](ParamGroup<AnalysisSettings, ZoneSet>& g) {
+        using S = AnalysisSettings;
+        const double inf = std::numeric_limits<double>::infinity();
+        g.number("rest_speed", &S::restSpeed,
+                 {.unit = "m/s", .min = 0, .max = inf, .minExclusive = true,
+                  .doc = "Material slower than this at the last snapshot counts as deposited; faster as still moving."});
+        const Key zones = g.strings("zones", &S::zones,
+                                    {.defaultText = "every zone with role analysis",
+                                     .doc = "Polygon zones the deposit is integrated over (and the Takahashi inversion "
+                                            "runs on)."});
+        const Key dam = g.text("dam", &S::dam,
+                               {.doc = "Structure whose place along the thalweg marks \"at the dam\" for the flow "
+                                       "head; \"\" for none."});
+        g.number("dam_reach", &S::damReach,
+                 {.unit = "m", .min = 0, .max = inf,
+                  .doc = "The front's peak velocity is \"at the dam\" when it happens within this chainage of the dam."});
+        g.number("stable_tolerance", &S::stableTolerance,
+                 {.unit = "m", .min = 0, .max = inf, .minExclusive = true,
+                  .doc = "Erosion depth has stabilised once it stays within this of its final value."});
+        g.number("hazard_min_depth", &S::hazardMinDepth,
+                 {.unit = "m", .min = 0, .max = inf,
+                  .doc = "Cells with less flow depth do not set the speed and pressure maxima (splashes)."});
+        const Key rhoW = g.number("takahashi.fluid_density", in(&S::takahashi, &TakahashiParams::fluidDensity),
+                                  {.unit = "kg/m3", .min = 0, .max = inf, .minExclusive = true,
+                                   .doc = "rho_w of the Takahashi concentration (PHYSICS.md 8)."});
+        const Key sigma = g.number("takahashi.grain_density", in(&S::takahashi, &TakahashiParams::grainDensity),
+                                   {.unit = "kg/m3", .min = 0, .max = inf, .minExclusive = true,
+                                    .doc = "sigma, density of the bed grains (must exceed rho_w)."});
+        g.number("takahashi.friction_angle", in(&S::takahashi, &TakahashiParams::frictionAngleDeg),
+                 {.unit = "degree", .min = 0, .max = 90, .minExclusive = true, .maxExclusive = true,
+                  .doc = "phi, internal friction angle of the bed."});
+        g.number("takahashi.packed_concentration", in(&S::takahashi, &TakahashiParams::packedConcentration),
+                 {.min = 0, .max = 1, .minExclusive = true, .maxExclusive = true,
+                  .doc = "C*, solid fraction of the settled bed; C is capped at 0.9 C*."});
+
+        g.rule([=](const Check& c, S& s, const ZoneSet& z) {
+            if (!c.has(zones))
+                for (const Zone* a : z.withRole(ZoneRole::Analysis)) s.zones.push_back(a->name);
+            if (!c.has(dam) && !z.find(s.dam)) s.dam.clear();  // the default names a dam the case may not have
+            if (const Zone* found = z.find(s.dam); !s.dam.empty() && (!found || found->role != ZoneRole::Structure))
+                c.fail(dam, "'" + s.dam + "'", "no structure of that name in the terrain's zones (" + z.source + ")");
+            if (!(s.takahashi.grainDensity > s.takahashi.fluidDensity))
+                c.fail(sigma, fmt::format("must exceed {} ({} kg/m3)", c.name(rhoW), s.takahashi.fluidDensity));
+        });
+    });
+    return g;
+}
+
+const ParamGroup<FieldObservations, ZoneSet>& fieldParameters() {
+    static const auto g = declare<FieldObservations, ZoneSet>("analyse.field", [](ParamGroup<FieldObservations, ZoneSet>& g) {
+        using S = FieldObservations;
+        const double inf = std::numeric_limits<double>::infinity();
+        g.number("released_volume_m3", &S::released,
+                 {.unit = "m3", .min = 0, .max = inf,
+                  .doc = "Observed volume released in the source zone (for comparison only)."});
+        g.number("entrained_solid_volume_m3", &S::entrained,
+                 {.unit = "m3", .min = 0, .max = inf, .doc = "Observed solid volume entrained from the channel."});
+        const Key zones = g.strings("deposit_zones", &S::depositZones,
+                                    {.doc = "Zones with an observed deposit volume, matched one to one with "
+                                            "deposit_volumes_m3."});
+        g.numbers("deposit_volumes_m3", &S::depositVolumes,
+                  {.unit = "m3", .min = 0, .doc = "Observed deposit volume in each of deposit_zones."});
+        const Key reached =
+            g.strings("structures_reached", &S::reached,
+                      {.doc = "Structures the observed flow reached (e.g. damaged buildings): the report checks that "
+                              "the simulated flow loaded them."});
+        const Key notReached =
+            g.strings("structures_not_reached", &S::notReached,
+                      {.doc = "Structures the observed flow did not reach: the report checks that no force acted on "
+                              "them."});
+        g.numbers("max_erosion_depth_m", &S::maxErosion,
+                  {.unit = "m", .min = 0,
+                   .doc = "Observed range [low, high] of the maximum erosion depth around the monitors."});
+
+        g.rule([=](const Check& c, S& s, const ZoneSet& z) {
+            if (s.depositZones.size() != s.depositVolumes.size())
+                throw InputError(fmt::format("{}: {} has {} names but deposit_volumes_m3 {} values; expected one "
+                                             "volume per zone",
+                                             c.where(), c.name(zones), s.depositZones.size(), s.depositVolumes.size()));
+            for (const auto& n : s.depositZones) analysis::polygonZone(z, n, c.name(zones) + ":");
+            for (const auto& [key, names] : {std::pair{reached, &s.reached}, {notReached, &s.notReached}})
+                for (const auto& n : *names)
+                    if (const Zone* found = z.find(n); !found || found->role != ZoneRole::Structure)
+                        c.fail(key, "'" + n + "'", "no structure of that name in " + z.source);
+        });
+    });
+    return g;
+}
+
 std::vector<ParamSpec> analyseParameters() {
-    using T = ParamType;
-    const double inf = std::numeric_limits<double>::infinity();
-    return {
-        {.key = "analyse.rest_speed", .type = T::Number, .unit = "m/s", .defaultValue = 0.1, .min = 0, .max = inf,
-         .minExclusive = true,
-         .doc = "Material slower than this at the last snapshot counts as deposited; faster as still moving."},
-        {.key = "analyse.zones", .type = T::StringList, .defaultText = "every zone with role analysis",
-         .doc = "Polygon zones the deposit is integrated over (and the Takahashi inversion runs on)."},
-        {.key = "analyse.dam", .type = T::String, .defaultValue = std::string("check_dam"),
-         .doc = "Structure whose place along the thalweg marks \"at the dam\" for the flow head; \"\" for none."},
-        {.key = "analyse.dam_reach", .type = T::Number, .unit = "m", .defaultValue = 20.0, .min = 0, .max = inf,
-         .doc = "The front's peak velocity is \"at the dam\" when it happens within this chainage of the dam."},
-        {.key = "analyse.monitor_radius", .type = T::Number, .unit = "m", .defaultValue = 3.0, .min = 0, .max = 1000,
-         .minExclusive = true,
-         .doc = "Plan radius around a monitor over which the bed (grain tops) and flow surfaces are taken."},
-        {.key = "analyse.stable_tolerance", .type = T::Number, .unit = "m", .defaultValue = 0.05, .min = 0,
-         .max = inf, .minExclusive = true,
-         .doc = "Erosion depth has stabilised once it stays within this of its final value."},
-        {.key = "analyse.hazard_min_depth", .type = T::Number, .unit = "m", .defaultValue = 0.1, .min = 0,
-         .max = inf, .doc = "Cells with less flow depth do not set the speed and pressure maxima (splashes)."},
-        {.key = "analyse.takahashi.fluid_density", .type = T::Number, .unit = "kg/m3", .defaultValue = 1000.0,
-         .min = 0, .max = inf, .minExclusive = true, .doc = "rho_w of the Takahashi concentration (PHYSICS.md 8)."},
-        {.key = "analyse.takahashi.grain_density", .type = T::Number, .unit = "kg/m3", .defaultValue = 2650.0,
-         .min = 0, .max = inf, .minExclusive = true,
-         .doc = "sigma, density of the bed grains (must exceed rho_w)."},
-        {.key = "analyse.takahashi.friction_angle", .type = T::Number, .unit = "degree", .defaultValue = 31.0,
-         .min = 0, .max = 90, .minExclusive = true, .doc = "phi, internal friction angle of the bed."},
-        {.key = "analyse.takahashi.packed_concentration", .type = T::Number, .defaultValue = 0.6, .min = 0,
-         .max = 1, .minExclusive = true, .doc = "C*, solid fraction of the settled bed; C is capped at 0.9 C*."},
-        {.key = "analyse.field.released_volume_m3", .type = T::Number, .unit = "m3", .defaultText = "none",
-         .min = 0, .max = inf, .doc = "Observed volume released in the source zone (for comparison only)."},
-        {.key = "analyse.field.entrained_solid_volume_m3", .type = T::Number, .unit = "m3", .defaultText = "none",
-         .min = 0, .max = inf, .doc = "Observed solid volume entrained from the channel."},
-        {.key = "analyse.field.deposit_zones", .type = T::StringList, .defaultText = "[]",
-         .doc = "Zones with an observed deposit volume, matched one to one with deposit_volumes_m3."},
-        {.key = "analyse.field.deposit_volumes_m3", .type = T::NumberList, .unit = "m3", .defaultText = "[]", .min = 0,
-         .doc = "Observed deposit volume in each of deposit_zones."},
-        {.key = "analyse.field.structures_reached", .type = T::StringList, .defaultText = "[]",
-         .doc = "Structures the observed flow reached (e.g. damaged buildings): the report checks that the "
-                "simulated flow loaded them."},
-        {.key = "analyse.field.structures_not_reached", .type = T::StringList, .defaultText = "[]",
-         .doc = "Structures the observed flow did not reach: the report checks that no force acted on them."},
-        {.key = "analyse.field.max_erosion_depth_m", .type = T::NumberList, .unit = "m", .defaultText = "none", .min = 0,
-         .listSize = 2, .doc = "Observed range [low, high] of the maximum erosion depth around the monitors."},
-    };
+    return specsOf(analysisParameters(), measureParameters(), fieldParameters());
+}
+
+analysis::AnalysisSettings readAnalysisSettings(const CaseFile& cf, const ZoneSet& zones) {
+    AnalysisSettings s = analysisParameters().from(cf, zones);
+    s.monitorRadius = readMeasureSettings(cf).monitorRadius;
+    return s;
+}
+
+analysis::Observations readObservations(const CaseFile& cf, const ZoneSet& zones) {
+    const FieldObservations f = fieldParameters().from(cf, zones);
+    analysis::Observations o;
+    o.released = f.released;
+    o.entrained = f.entrained;
+    for (std::size_t k = 0; k < f.depositZones.size(); ++k) o.deposits.push_back({f.depositZones[k], f.depositVolumes[k]});
+    o.reached = f.reached;
+    o.notReached = f.notReached;
+    if (f.maxErosion) o.maxErosion = std::pair{(*f.maxErosion)[0], (*f.maxErosion)[1]};
+    return o;
 }
 
 }  // namespace sabo

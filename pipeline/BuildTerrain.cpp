@@ -5,6 +5,7 @@
 #include "mesh/TerrainClip.hpp"
 #include "mesh/SurfaceMesh.hpp"
 #include "mesh/TerrainMesh.hpp"
+#include "pipeline/CaseInfo.hpp"
 #include "pipeline/OutputDir.hpp"
 #include "pipeline/Preview.hpp"
 #include "pipeline/Stopwatch.hpp"
@@ -30,15 +31,11 @@ using nlohmann::json;
 
 json boxJson(const BoundingBox& b) { return {b.xmin, b.ymin, b.xmax, b.ymax}; }
 
-// Terrain CRS: the case's, else the points' own, else (geographic points) their UTM zone.
-Crs terrainCrs(const CaseFile& cf, const PointCloud& cloud, const PointStats& stats) {
-    if (cf.has("terrain.crs")) {
-        Crs crs = Crs::fromUserInput(cf.string("terrain.crs"), cf.where("terrain.crs"));
-        if (!crs.isProjected())
-            throw InputError(fmt::format("{} = '{}': must be a projected CRS in metres (e.g. a UTM zone)",
-                                         cf.where("terrain.crs"), cf.string("terrain.crs")));
-        return crs;
-    }
+// Terrain CRS: the case's (projected: its declaration checks), else the points' own, else
+// (geographic points) their UTM zone.
+Crs terrainCrs(const CaseFile& cf, const TerrainSettings& s, const PointCloud& cloud, const PointStats& stats) {
+    const Key key = terrainParameters().key(&TerrainSettings::crs);
+    if (!s.crs.empty()) return Crs::fromUserInput(s.crs, cf.where(key.name()));
     if (cloud.crs.isProjected()) return cloud.crs;
     if (cloud.crs.isGeographic()) {
         const double lon = 0.5 * (stats.bounds.xmin + stats.bounds.xmax);
@@ -47,8 +44,8 @@ Crs terrainCrs(const CaseFile& cf, const PointCloud& cloud, const PointStats& st
         spdlog::info("  points are geographic ({}); projecting to {}", cloud.crs.label(), utm.label());
         return utm;
     }
-    throw InputError(fmt::format("{}: the points' CRS '{}' is neither projected nor geographic; set terrain.crs",
-                                 cf.file().string(), cloud.crs.label()));
+    throw InputError(fmt::format("{}: the points' CRS '{}' is neither projected nor geographic; set {}",
+                                 cf.file().string(), cloud.crs.label(), key.name()));
 }
 
 std::vector<mesh::StructureSpec> structureSpecs(const ZoneSet& zones) {
@@ -95,6 +92,9 @@ json clipStructuresToTerrain(ZoneSet& zones, const Heightfield& dem) {
 }  // namespace
 
 void buildTerrain(const CaseFile& cf, const BuildTerrainOptions& options) {
+    const TerrainSettings ts = terrainParameters().from(cf);
+    const MeshSettings ms = meshParameters().from(cf);
+    const std::string caseName = readCaseInfo(cf).name;
     Stopwatch total;
     json summary, timings;
     StagedOutput staged(options.outDir, {"terrain", "mesh"});
@@ -103,17 +103,17 @@ void buildTerrain(const CaseFile& cf, const BuildTerrainOptions& options) {
 
     // 1. Points: read, clean, project.
     Stopwatch step;
-    const auto pointsPath = cf.path("terrain.points");
+    const auto& pointsPath = ts.points;
     spdlog::info("[1/7] points: reading {}", pointsPath.string());
     PointReadOptions readOptions;
-    readOptions.crs = cf.string("terrain.points_crs");
-    readOptions.nodata = cf.optionalNumber("terrain.nodata");
-    readOptions.xField = cf.string("terrain.x_field");
-    readOptions.yField = cf.string("terrain.y_field");
-    readOptions.zField = cf.string("terrain.z_field");
+    readOptions.crs = ts.pointsCrs;
+    readOptions.nodata = ts.nodata;
+    readOptions.xField = ts.xField;
+    readOptions.yField = ts.yField;
+    readOptions.zField = ts.zField;
     PointCloud cloud = readPoints(pointsPath, readOptions);
     const PointStats raw = cleanPoints(cloud, readOptions.nodata, pointsPath.string());
-    const Crs crs = terrainCrs(cf, cloud, raw);
+    const Crs crs = terrainCrs(cf, ts, cloud, raw);
     cloud = toCrs(std::move(cloud), crs);
     const PointStats stats = cleanPoints(cloud, std::nullopt, pointsPath.string());
     spdlog::info("  {} read, {} non-finite and {} nodata dropped, {} duplicates merged → {} points", raw.read,
@@ -129,29 +129,27 @@ void buildTerrain(const CaseFile& cf, const BuildTerrainOptions& options) {
     timings["points_s"] = step.lap();
 
     // 2. Surface: Delaunay + interpolation onto the grid; leave-out check.
-    const std::string methodName = cf.string("terrain.interpolation");
-    const InterpolationMethod method = *methodFromString(methodName);
-    const double cell = cf.number("terrain.cell_size");
+    const InterpolationMethod method = ts.interpolation;
+    const std::string methodName = toString(method);
+    const double cell = ts.cellSize;
     SurfaceInterpolator surface(cloud);
     BoundingBox box = surface.hullBox();
-    if (cf.has("terrain.bounds")) {
-        const auto b = cf.numbers("terrain.bounds");
-        if (!(b[0] < b[2] && b[1] < b[3]))
-            throw InputError(fmt::format("{} = [{}]: expected [xmin, ymin, xmax, ymax] with xmin < xmax and ymin < ymax",
-                                         cf.where("terrain.bounds"), fmt::join(b, ", ")));
+    if (ts.bounds) {
+        const auto& b = *ts.bounds;
         box = BoundingBox{b[0], b[1], b[2], b[3]};
     }
     const GridSpec grid = GridSpec::covering(box, cell);
     if (static_cast<double>(grid.nx) * grid.ny > 4e8)
         throw InputError(fmt::format("{} = {}: the grid would have {} x {} cells; use a larger cell size",
-                                     cf.where("terrain.cell_size"), cell, grid.nx, grid.ny));
+                                     cf.where(terrainParameters().key(&TerrainSettings::cellSize).name()), cell,
+                                     grid.nx, grid.ny));
     spdlog::info("[2/7] surface: {} interpolation onto {} x {} cells of {} m", methodName, grid.nx, grid.ny, cell);
     Heightfield dem = surface.grid(grid, method);
     const auto zr = dem.range();
-    if (!zr) throw InputError(fmt::format("{}: no DEM cell lies inside the points' convex hull; check terrain.bounds",
-                                          cf.file().string()));
-    const double fraction = cf.number("terrain.leave_out_fraction");
-    const auto leave = leaveOutCheck(cloud, fraction, static_cast<unsigned>(cf.integer("terrain.leave_out_seed")), method);
+    if (!zr) throw InputError(fmt::format("{}: no DEM cell lies inside the points' convex hull; check {}",
+                                          cf.file().string(), terrainParameters().key(&TerrainSettings::bounds).name()));
+    const double fraction = ts.leaveOutFraction;
+    const auto leave = leaveOutCheck(cloud, fraction, ts.leaveOutSeed, method);
     spdlog::info("  {} valid cells, z {:.2f}..{:.2f} m; leave-out ({:.0f}% = {} points) RMSE {:.3f} m, max {:.3f} m",
                  dem.validCount(), zr->first, zr->second, 100 * fraction, leave.withheld, leave.rmse, leave.maxAbs);
     summary["dem"] = {{"crs", crs.label()}, {"crs_wkt", crs.wkt()}, {"cell_size_m", cell},
@@ -159,7 +157,7 @@ void buildTerrain(const CaseFile& cf, const BuildTerrainOptions& options) {
                       {"bounds", {grid.xmin, grid.ymin(), grid.xmax(), grid.ymax}},
                       {"interpolation", methodName}, {"valid_cells", dem.validCount()},
                       {"valid_area_m2", dem.validArea()}, {"z_min", zr->first}, {"z_max", zr->second}};
-    summary["leave_out"] = {{"fraction", fraction}, {"seed", cf.integer("terrain.leave_out_seed")},
+    summary["leave_out"] = {{"fraction", fraction}, {"seed", ts.leaveOutSeed},
                             {"withheld", leave.withheld}, {"rmse_m", leave.rmse}, {"max_abs_m", leave.maxAbs}};
     timings["surface_s"] = step.lap();
 
@@ -171,14 +169,14 @@ void buildTerrain(const CaseFile& cf, const BuildTerrainOptions& options) {
     writeGeoTiff(slopeDegrees(dem), terrainDir / "slope.tif", {"slope angle", "degree", meta, RasterType::Float32});
     const Heightfield shade = hillshade(dem);
     writeGeoTiff(shade, terrainDir / "hillshade.tif", {"hillshade (azimuth 315, altitude 45)", "", meta, RasterType::Byte});
-    const double interval = cf.number("terrain.contour_interval");
+    const double interval = ts.contourInterval;
     const auto contours = contourLines(dem, interval);
     writeContours(contours, crs, terrainDir / "contours.gpkg");
     summary["contours"] = {{"interval_m", interval}, {"lines", contours.size()}};
     timings["rasters_s"] = step.lap();
 
     // 4. Zones: read, reproject, validate, bed slopes.
-    const auto zonesPath = cf.path("terrain.zones");
+    const auto& zonesPath = ts.zones;
     spdlog::info("[4/7] zones: reading {}", zonesPath.string());
     ZoneSet zones = readZones(zonesPath, crs);
     summary["structures_clipped_to_terrain"] = clipStructuresToTerrain(zones, dem);
@@ -205,9 +203,9 @@ void buildTerrain(const CaseFile& cf, const BuildTerrainOptions& options) {
     spdlog::info("[5/7] meshes: terrain and structures (gmsh)");
     mesh::GmshSession gmsh;
     mesh::TerrainMeshOptions meshOptions;
-    meshOptions.edgeLength = cf.number("mesh.edge_length");
-    meshOptions.farEdgeLength = cf.number("mesh.far_edge_length");
-    meshOptions.flowPathWidth = cf.number("mesh.flow_path_width");
+    meshOptions.edgeLength = ms.edgeLength;
+    meshOptions.farEdgeLength = ms.farEdgeLength;
+    meshOptions.flowPathWidth = ms.flowPathWidth;
     if (auto c = zones.withRole(ZoneRole::Centreline); !c.empty()) meshOptions.flowPath = c.front()->line;
     const mesh::SurfaceMesh terrainMesh = mesh::meshTerrain(dem, meshOptions);
     mesh::writeMsh(terrainMesh, meshDir / "terrain.msh");
@@ -219,8 +217,7 @@ void buildTerrain(const CaseFile& cf, const BuildTerrainOptions& options) {
                         {"triangles", terrainMesh.triangles.size()}, {"area_m2", terrainMesh.area(tp)},
                         {"plan_area_m2", terrainMesh.planArea(tp)}};
     mesh::SurfaceMesh structureMesh;
-    const auto solids = mesh::meshStructures(structureSpecs(zones), dem, cf.number("mesh.structure_edge_length"),
-                                             structureMesh);
+    const auto solids = mesh::meshStructures(structureSpecs(zones), dem, ms.structureEdgeLength, structureMesh);
     mesh::writeMsh(structureMesh, meshDir / "structures.msh");
     json sj = json::array();
     for (const auto& s : solids) {
@@ -238,13 +235,13 @@ void buildTerrain(const CaseFile& cf, const BuildTerrainOptions& options) {
     // 6. Preview picture.
     spdlog::info("[6/7] preview: terrain/preview.png");
     PreviewInput preview{&dem, &shade, &contours, &zones,
-                         fmt::format("{} — terrain, zones and structures", cf.string("case.name")), interval};
+                         fmt::format("{} — terrain, zones and structures", caseName), interval};
     renderPreview(preview, terrainDir / "preview.png");
     timings["preview_s"] = step.lap();
 
     // 7. Summary, then publish the folders.
     timings["total_s"] = total.seconds();
-    summary["case"] = {{"file", cf.file().string()}, {"name", cf.string("case.name")}};
+    summary["case"] = {{"file", cf.file().string()}, {"name", caseName}};
     summary["timings"] = timings;
     {
         std::ofstream os(terrainDir / "summary.json");

@@ -83,7 +83,9 @@ std::string describe(const toml::node& node) {
 void applyOverride(toml::table& root, const std::string& text, const std::string& file) {
     const auto eq = text.find('=');
     if (eq == std::string::npos || eq == 0)
-        throw InputError(fmt::format("--set '{}': expected key=value (e.g. terrain.cell_size=2)", text));
+        throw InputError(fmt::format("--set '{}': expected key=value, a declared key (`pipeline schema` lists them) "
+                                     "and a TOML value",
+                                     text));
     std::string key = text.substr(0, eq), raw = text.substr(eq + 1);
     key.erase(key.find_last_not_of(" \t") + 1);
     toml::table parsed;
@@ -127,9 +129,9 @@ std::string ParamSpec::rangeText() const {
     if (type != ParamType::Number && type != ParamType::Integer && type != ParamType::NumberList)
         return "";
     const bool lo = std::isfinite(min), hi = std::isfinite(max);
-    if (lo && hi) return fmt::format("{}{}, {}]", minExclusive ? "(" : "[", min, max);
+    if (lo && hi) return fmt::format("{}{}, {}{}", minExclusive ? "(" : "[", min, max, maxExclusive ? ")" : "]");
     if (lo) return fmt::format("{} {}", minExclusive ? ">" : ">=", min);
-    if (hi) return fmt::format("<= {}", max);
+    if (hi) return fmt::format("{} {}", maxExclusive ? "<" : "<=", max);
     return "any";
 }
 
@@ -207,7 +209,8 @@ CaseFile CaseFile::load(const std::filesystem::path& file, const std::vector<Par
         };
         auto checkRange = [&](double v) {
             const bool low = spec.minExclusive ? !(v > spec.min) : !(v >= spec.min);
-            if (low || !(v <= spec.max) || std::isnan(v))
+            const bool high = spec.maxExclusive ? !(v < spec.max) : !(v <= spec.max);
+            if (low || high || std::isnan(v))
                 throw bad(fmt::format("must be {} ({})", spec.rangeText(), spec.unit));
         };
         Value value;
@@ -303,6 +306,12 @@ CaseFile CaseFile::load(const std::filesystem::path& file, const std::vector<Par
 }
 
 bool CaseFile::has(const std::string& key) const { return setInFile_.count(key) > 0; }
+
+bool CaseFile::hasValue(const std::string& key) const { return values_.count(key) > 0; }
+
+void CaseFile::requireKey(const std::string& key, const std::string& why) const {
+    if (!has(key)) throw InputError(fmt::format("{}: required key '{}' is missing ({})", file_.string(), key, why));
+}
 
 std::size_t CaseFile::count(const std::string& array) const {
     auto it = arrayCounts_.find(array);

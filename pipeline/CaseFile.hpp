@@ -3,6 +3,8 @@
 // starts. Every parameter has a key, type, unit, default and valid range
 // (ARCHITECTURE.md principle 5); unknown keys and bad values are errors that
 // name the file, the key and the value. Relative paths are relative to the file.
+// The parameters are declared once, bound to the struct members they fill
+// (ParamGroup.hpp); the stages read them through those declarations.
 //
 // Arrays of tables ([[fluid]], [[rigid]], ...) are declared with "[]" keys, e.g.
 // "fluid[].material"; their values are read with the element index, "fluid[0].material",
@@ -26,7 +28,7 @@ enum class ParamType { Number, Integer, String, Boolean, NumberList, Path, Crs, 
 using ParamDefault = std::variant<std::monostate, double, long long, bool, std::string, std::vector<double>>;
 
 struct ParamSpec {
-    std::string key;                 // dotted path, e.g. "terrain.cell_size"
+    std::string key;                 // dotted path, e.g. terrain.cell_size
     ParamType type = ParamType::Number;
     std::string unit = "-";          // SI unit, "-" for dimensionless or text
     ParamDefault defaultValue;       // monostate: no default
@@ -34,6 +36,7 @@ struct ParamSpec {
     double min = -std::numeric_limits<double>::infinity();
     double max = std::numeric_limits<double>::infinity();
     bool minExclusive = false;
+    bool maxExclusive = false;
     std::vector<std::string> choices;  // for Choice
     std::size_t listSize = 0;          // for NumberList: required length (0 = any)
     bool required = false;
@@ -52,6 +55,9 @@ public:
 
     const std::filesystem::path& file() const { return file_; }
     bool has(const std::string& key) const;  // set in the file (or by an override)
+    bool hasValue(const std::string& key) const;  // set, or has a default
+    // Throws InputError "<file>: required key '<key>' is missing (<why>)" unless has(key).
+    void requireKey(const std::string& key, const std::string& why) const;
 
     double number(const std::string& key) const;
     long long integer(const std::string& key) const;
@@ -69,7 +75,7 @@ public:
     // Throws InputError "<file>: no [<name>] table: <why>" when hasTable(name) is false.
     void requireTable(const std::string& name, const std::string& why) const;
 
-    // "case.toml: terrain.cell_size" for messages raised after loading.
+    // "case.toml: <key>" for messages raised after loading.
     std::string where(const std::string& key) const;
 
 private:

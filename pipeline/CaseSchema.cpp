@@ -2,17 +2,13 @@
 
 #include "pipeline/Analyse.hpp"
 #include "pipeline/BuildTerrain.hpp"
+#include "pipeline/CaseInfo.hpp"
 #include "pipeline/Simulate.hpp"
 
 namespace sabo {
 
 std::vector<ParamSpec> caseParameters() {
-    std::vector<ParamSpec> all = {
-        {.key = "case.name", .type = ParamType::String, .defaultText = "the case file's folder name",
-         .doc = "Name of the case, used in reports and figure titles."},
-        {.key = "case.description", .type = ParamType::String, .defaultValue = std::string(),
-         .doc = "Free text describing the case."},
-    };
+    std::vector<ParamSpec> all = caseInfoParameters().specs();
     for (auto& p : buildTerrainParameters()) all.push_back(p);
     for (auto& p : simulateParameters()) all.push_back(p);
     for (auto& p : analyseParameters()) all.push_back(p);

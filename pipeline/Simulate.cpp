@@ -25,7 +25,9 @@
 #include <omp.h>
 #include <spdlog/spdlog.h>
 
+#include "pipeline/CaseInfo.hpp"
 #include "pipeline/OutputDir.hpp"
+#include "pipeline/SimulateParameters.hpp"
 #include "pipeline/SimulateProgress.hpp"
 #include "pipeline/SimulateSetup.hpp"
 #include "pipeline/TerrainSimulate.hpp"
@@ -99,9 +101,41 @@ double totalMass(const solver::Particles& p) {
     return s;
 }
 
+// The keys the run's messages name.
+struct KeyNames {
+    std::string velocityScale, cfl, stopAtRest;
+    std::vector<std::string> runControl;
+};
+KeyNames keyNames() {
+    const auto& run = runParameters();
+    KeyNames k;
+    k.velocityScale = run.key(&SimulationCase::velocityScale).name();
+    k.cfl = numericsParameters().key(&solver::SolverConfig::cfl).name();
+    k.stopAtRest = run.key(in(&SimulationCase::rest, &SimulationCase::RestRule::enabled)).name();
+    k.runControl = run.runControlKeys();
+    return k;
+}
+
+// What differs between the run a checkpoint was written for and this one, for the message.
+std::string changesSince(const io::Checkpoint& c, const SimulationCase& sc, const std::vector<std::string>& parts,
+                         const std::vector<std::string>& materials) {
+    std::vector<std::string> changes = fingerprintChanges(c.fingerprint, sc.fingerprint);
+    if (c.partNames != parts)
+        changes.push_back(fmt::format("wall parts: {} in the checkpoint, {} now", fmt::join(c.partNames, ", "),
+                                      fmt::join(parts, ", ")));
+    if (c.materialNames != materials)
+        changes.push_back(fmt::format("materials: {} in the checkpoint, {} now", fmt::join(c.materialNames, ", "),
+                                      fmt::join(materials, ", ")));
+    const std::size_t shown = std::min<std::size_t>(changes.size(), 12);
+    std::string out = fmt::format("{}", fmt::join(changes.begin(), changes.begin() + shown, "; "));
+    if (shown < changes.size()) out += fmt::format("; and {} more", changes.size() - shown);
+    return out;
+}
+
 }  // namespace
 
 int simulate(const CaseFile& cf, const SimulateOptions& o) {
+    const KeyNames keys = keyNames();
     // 1. The case, checked before anything is written.
     // gmsh::initialize (reading .msh walls) resets OpenMP to 1 thread: restore the default.
     const int defaultThreads = omp_get_max_threads();
@@ -168,7 +202,7 @@ int simulate(const CaseFile& cf, const SimulateOptions& o) {
         hazard.emplace(sc.terrain->dem, Vec2{sc.terrain->originX, sc.terrain->originY});
     }
     std::vector<std::string> flowColumns = flow ? flow->columns() : std::vector<std::string>{};
-    std::optional<RestDetector> rest;  // simulate.stop_at_rest
+    std::optional<RestDetector> rest;  // the case's stop_at_rest
     bool atRest = false;
     if (sc.rest.enabled) {
         rest.emplace(sc.rest);
@@ -189,7 +223,7 @@ int simulate(const CaseFile& cf, const SimulateOptions& o) {
         std::vector<double> J, JD;
         for (const Vec3& j : impulse) J.insert(J.end(), {j.x(), j.y(), j.z()});
         for (const Vec3& j : impulseDebris) JD.insert(JD.end(), {j.x(), j.y(), j.z()});
-        io::Checkpoint c{solver.state(), solver.partNames(), materialNames, sc.fingerprint(),
+        io::Checkpoint c{solver.state(), solver.partNames(), materialNames, sc.fingerprint,
                          {{"schedule", {outputs.next, probeRows.next, checkpoints.next, double(series.snapshots().size())}},
                           {"probe_impulse", J},
                           {"probe_impulse_debris", JD},
@@ -228,9 +262,9 @@ int simulate(const CaseFile& cf, const SimulateOptions& o) {
         if (!machWarned && maxSpeed > 0.1 * c0Min) {
             machWarned = true;
             spdlog::warn("simulate: at t = {:.4g} s a particle moves at {:.3g} m/s, Mach {:.3f} > 0.1 for c0 = {:.4g} m/s: "
-                         "density errors may exceed ~1% there; a larger simulate.velocity_scale (or c0) keeps the run "
-                         "weakly compressible (summary.json: max_mach)",
-                         s.time, maxSpeed, maxSpeed / c0Min, c0Min);
+                         "density errors may exceed ~1% there; a larger {} (or c0) keeps the run weakly compressible "
+                         "(summary.json: max_mach)",
+                         s.time, maxSpeed, maxSpeed / c0Min, c0Min, keys.velocityScale);
         }
         const double span = s.time - probeSince;
         for (std::size_t k = 0; k < parts; ++k)
@@ -243,8 +277,8 @@ int simulate(const CaseFile& cf, const SimulateOptions& o) {
         if (!std::isfinite(energy) || energy > energyBound)
             throw std::runtime_error(fmt::format("the run diverged at t = {} s (step {}, dt = {:.3g} s limited by {}): "
                                                  "kinetic energy {:.4g} J exceeds twice the energy available to the "
-                                                 "flow ({:.4g} J); try a smaller simulate.cfl or a larger material c0",
-                                                 s.time, s.step, s.dt, row.criterion, energy, energyBound));
+                                                 "flow ({:.4g} J); try a smaller {} or a larger material c0",
+                                                 s.time, s.step, s.dt, row.criterion, energy, energyBound, keys.cfl));
         probes->write(row);
         std::fill(impulse.begin(), impulse.end(), Vec3::Zero());
         std::fill(impulseDebris.begin(), impulseDebris.end(), Vec3::Zero());
@@ -253,10 +287,12 @@ int simulate(const CaseFile& cf, const SimulateOptions& o) {
 
     if (o.resume) {
         const io::Checkpoint c = io::readCheckpoint(resumeFrom, solver.particles());
-        if (c.fingerprint != sc.fingerprint() || c.partNames != solver.partNames() || c.materialNames != materialNames)
+        if (c.fingerprint != sc.fingerprint || c.partNames != solver.partNames() || c.materialNames != materialNames)
             throw InputError(fmt::format("{}: --resume: the checkpoint {} was written for different physics, walls or "
-                                         "materials; only end_time, intervals and threads may change between runs",
-                                         cf.file().string(), resumeFrom.string()));
+                                         "materials ({}); only {} may change between runs",
+                                         cf.file().string(), resumeFrom.string(),
+                                         changesSince(c, sc, solver.partNames(), materialNames),
+                                         fmt::join(keys.runControl, ", ")));
         const auto& sched = c.run.at("schedule");
         outputs.next = sched.at(0), probeRows.next = sched.at(1), checkpoints.next = sched.at(2);
         const auto& J = c.run.at("probe_impulse");
@@ -269,9 +305,9 @@ int simulate(const CaseFile& cf, const SimulateOptions& o) {
         if (hazard) hazard->restore(c.run.at("hazard_maxima"));
         if (rest) {
             if (!c.run.count("rest"))
-                throw InputError(fmt::format("{}: --resume: the checkpoint {} was written without simulate.stop_at_rest; "
-                                             "resume with the setting it was started with",
-                                             cf.file().string(), resumeFrom.string()));
+                throw InputError(fmt::format("{}: --resume: the checkpoint {} was written without {}; resume with the "
+                                             "setting it was started with",
+                                             cf.file().string(), resumeFrom.string(), keys.stopAtRest));
             rest->restore(c.run.at("rest"));
         }
         maxSpeed = c.run.at("max_speed").at(0), maxSpeedAt = c.run.at("max_speed").at(1);
@@ -334,8 +370,9 @@ int simulate(const CaseFile& cf, const SimulateOptions& o) {
                 probeRows.advance(last.time);
                 if (atRest) {
                     spdlog::info("simulate: the flow has come to rest: under {:.3g}% of the mass faster than {} m/s "
-                                 "since t = {:.4g} s; the run ends at t = {:.4g} s (simulate.stop_at_rest)",
-                                 100 * sc.rest.massFraction, sc.rest.speed, *rest->restSince(), last.time);
+                                 "since t = {:.4g} s; the run ends at t = {:.4g} s ({})",
+                                 100 * sc.rest.massFraction, sc.rest.speed, *rest->restSince(), last.time,
+                                 keys.stopAtRest);
                     break;
                 }
             }
@@ -384,7 +421,7 @@ int simulate(const CaseFile& cf, const SimulateOptions& o) {
     double grainMassEnd = 0.0;
     for (double m : grains.m) grainMassEnd += m;
     nlohmann::json summary = {
-        {"case", {{"file", cf.file().string()}, {"name", cf.string("case.name")}}},
+        {"case", {{"file", cf.file().string()}, {"name", readCaseInfo(cf).name}}},
         {"particles", solver.particles().size()},
         {"dimension", sc.config.dim},
         {"particle_spacing_m", sc.config.particle_spacing},

@@ -1,158 +1,232 @@
 #include "pipeline/SimulateGrains.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
-#include <set>
 
 #include <fmt/format.h>
 
+#include "pipeline/SimulateParameters.hpp"
 #include "core/Error.hpp"
 
 namespace sabo {
 
-using solver::Vec3;
 namespace dem = solver::dem;
 
-std::vector<ParamSpec> grainParameters() {
-    using T = ParamType;
-    const double inf = std::numeric_limits<double>::infinity();
-    const dem::GrainMaterial gm;
-    const dem::DemParams dp;
-    const solver::CouplingParams cp;
-    const char* runWide = " Run-wide (LS-DYNA *CONTROL_DISCRETE_ELEMENT): every grain material must give the same value.";
-    return {
-        // [[grain_material]]
-        {.key = "grain_material[].name", .type = T::String, .required = true,
-         .doc = "Name the [[grains]] blocks refer to (unique)."},
-        {.key = "grain_material[].density", .type = T::Number, .unit = "kg/m3", .defaultValue = gm.density, .min = 0,
-         .max = inf, .minExclusive = true, .doc = "Grain density."},
-        {.key = "grain_material[].youngs_modulus", .type = T::Number, .unit = "Pa", .defaultValue = gm.youngs_modulus,
-         .min = 0, .max = inf, .minExclusive = true,
-         .doc = "Young's modulus E; with poisson it gives the bulk modulus K = E / (3 (1 - 2 nu)) that NORMK scales "
-                "(PHYSICS.md 3)."},
-        {.key = "grain_material[].poisson", .type = T::Number, .defaultValue = gm.poisson, .min = 0, .max = 0.4999,
-         .doc = "Poisson's ratio nu, [0, 0.5)."},
-        {.key = "grain_material[].bulk_modulus", .type = T::Number, .unit = "Pa", .defaultText = "from youngs_modulus",
-         .min = 0, .max = inf, .minExclusive = true,
-         .doc = "Bulk modulus K directly (then E = 3 K (1 - 2 nu)); do not set youngs_modulus with it."},
-        {.key = "grain_material[].normk", .type = T::Number, .defaultValue = dp.normk, .min = 0, .max = inf,
-         .minExclusive = true,
-         .doc = std::string("NORMK: grain-grain normal stiffness K_n = NORMK K_k R_k K_l R_l / (K_k R_k + K_l R_l).") +
-                runWide},
-        {.key = "grain_material[].stiffness", .type = T::Number, .unit = "N/m", .defaultText = "from normk", .min = 0,
-         .max = inf, .minExclusive = true,
-         .doc = std::string("Direct grain-grain normal stiffness K_n (LS-DYNA NORMK < 0; the paper's lab tests: 1e3); "
-                            "replaces normk.") + runWide},
-        {.key = "grain_material[].sheark", .type = T::Number, .defaultValue = dp.sheark, .min = 0, .max = 10,
-         .doc = std::string("SHEARK: tangential stiffness K_s = SHEARK K_n.") + runWide},
-        {.key = "grain_material[].ndamp", .type = T::Number, .defaultValue = dp.ndamp, .min = 0, .max = 0.999,
-         .doc = std::string("NDAMP: normal damping, fraction of critical (paper 0.7), [0, 1).") + runWide},
-        {.key = "grain_material[].tdamp", .type = T::Number, .defaultValue = dp.tdamp, .min = 0, .max = 0.999,
-         .doc = std::string("TDAMP: tangential damping, fraction of critical (paper 0.4), [0, 1).") + runWide},
-        {.key = "grain_material[].friction", .type = T::Number, .defaultValue = dp.friction, .min = 0, .max = 10,
-         .doc = std::string("FRICS: grain-grain Coulomb friction mu_s.") + runWide},
-        {.key = "grain_material[].rolling_friction", .type = T::Number, .defaultValue = dp.rolling_friction, .min = 0,
-         .max = 1, .doc = std::string("FRICR: grain-grain rolling friction mu_r.") + runWide},
-        {.key = "grain_material[].wall_friction", .type = T::Number, .defaultValue = dp.wall.friction, .min = 0,
-         .max = 10, .doc = std::string("Grain-wall Coulomb friction (paper DEM-terrain 1.0).") + runWide},
-        {.key = "grain_material[].wall_rolling_friction", .type = T::Number, .defaultValue = dp.wall.rolling_friction,
-         .min = 0, .max = 1, .doc = std::string("Grain-wall rolling friction.") + runWide},
-        {.key = "grain_material[].eta_df", .type = T::Number, .defaultValue = dp.wall.damping, .min = 0, .max = 1,
-         .doc = std::string("Grain-wall (DEM-FEM) contact damping eta_df, fraction of critical, normal and "
-                            "tangential.") + runWide},
-        {.key = "grain_material[].wall_stiffness", .type = T::Number, .unit = "N/m", .defaultText = "penalty rule",
-         .min = 0, .max = inf, .minExclusive = true,
-         .doc = std::string("Direct grain-wall stiffness K_c; unset: max(alpha K A / l_max, SOFSCL m / dt_c^2, "
-                            "dt_c the DEM sub-step, following it down slowly) with the [simulate.contact] penalty_alpha and "
-                            "sofscl (PHYSICS.md 5).") + runWide},
-
-        // [[grains]]
-        {.key = "grains[].material", .type = T::String, .required = true, .doc = "Name of a [[grain_material]]."},
-        {.key = "grains[].min", .type = T::NumberList, .unit = "m", .listSize = 3, .required = true,
-         .doc = "Lower corner [x, y, z] of the box the grains fill (wholly inside)."},
-        {.key = "grains[].max", .type = T::NumberList, .unit = "m", .listSize = 3, .required = true,
-         .doc = "Upper corner of the box."},
-        {.key = "grains[].packing", .type = T::Choice, .defaultValue = std::string("lattice"),
-         .choices = {"lattice", "random"},
-         .doc = "lattice: simple cubic lattice with the spacing that gives the porosity (needs porosity >= 1 - pi/6 "
-                "for equal spheres); random: non-overlapping spheres placed at random until the porosity is reached "
-                "(jams near 0.62)."},
-        {.key = "grains[].porosity", .type = T::Number, .defaultValue = 0.5, .min = 0, .max = 1, .minExclusive = true,
-         .doc = "Void fraction of the box, (0, 1)."},
-        {.key = "grains[].radius", .type = T::Number, .unit = "m", .defaultText = "(one of radius, radius_min/max, radii)",
-         .min = 0, .max = inf, .minExclusive = true, .doc = "One radius for all grains."},
-        {.key = "grains[].radius_min", .type = T::Number, .unit = "m", .defaultText = "(with radius_max)", .min = 0,
-         .max = inf, .minExclusive = true, .doc = "Radii uniform in [radius_min, radius_max]."},
-        {.key = "grains[].radius_max", .type = T::Number, .unit = "m", .defaultText = "(with radius_min)", .min = 0,
-         .max = inf, .minExclusive = true, .doc = "Upper end of the uniform radius range."},
-        {.key = "grains[].radii", .type = T::NumberList, .unit = "m", .defaultText = "(with fractions)",
-         .doc = "Size classes (a grading curve): radii with the volume (mass) fraction of each in `fractions`."},
-        {.key = "grains[].fractions", .type = T::NumberList, .defaultText = "(with radii)",
-         .doc = "Volume fraction of each class of `radii`, each >= 0, summing to 1."},
-        {.key = "grains[].velocity", .type = T::NumberList, .unit = "m/s",
-         .defaultValue = std::vector<double>{0.0, 0.0, 0.0}, .listSize = 3, .doc = "Initial velocity."},
-        {.key = "grains[].seed", .type = T::Integer, .defaultValue = 1LL, .min = 0, .max = 9.0e18,
-         .doc = "Random seed of the radii and (random packing) positions."},
-
-        // [coupling]
-        {.key = "coupling.drag", .type = T::Boolean, .defaultValue = cp.forces.drag,
-         .doc = "Fluid drag on the grains (Ergun below porosity 0.8, Wen-Yu with Brown-Lawler C_d above; PHYSICS.md 4)."},
-        {.key = "coupling.buoyancy", .type = T::Boolean, .defaultValue = cp.forces.buoyancy,
-         .doc = "Buoyancy -V grad p on the grains."},
-        {.key = "coupling.reaction", .type = T::Boolean, .defaultValue = cp.forces.reaction,
-         .doc = "The equal and opposite reaction of drag and buoyancy on the fluid (false: one-way coupling)."},
-        {.key = "coupling.sphericity", .type = T::Number, .defaultValue = cp.forces.sphericity, .min = 0, .max = 1,
-         .minExclusive = true, .doc = "Grain sphericity phi, (0, 1]: drag uses the effective diameter phi d."},
-        {.key = "coupling.smoothing_length", .type = T::Number, .unit = "m",
-         .defaultText = "1.5 x the largest grain diameter", .min = 0, .max = inf, .minExclusive = true,
-         .doc = "Coupling smoothing length h_c (fluid sampled within 2 h_c of a grain). The porosity counts the grain "
-                "itself, so a lone grain sees 1 - d^3 / (6 h_c^3): keep h_c >= 1.5 d."},
-        {.key = "coupling.porosity_min", .type = T::Number, .defaultValue = cp.sampling.porosity_min, .min = 0,
-         .max = 1, .minExclusive = true, .doc = "Lower clip of the porosity at a grain, (0, 1)."},
-        {.key = "coupling.pressure_gradient", .type = T::Choice, .defaultValue = std::string("linear_fit"),
-         .choices = {"linear_fit", "shepard_difference", "gated_fit"},
-         .doc = "Pressure gradient at a grain: kernel-weighted linear fit (exact for hydrostatics next to a wall), "
-                "PHYSICS.md 4's Shepard difference form (misses buoyancy where the kernel is cut: -30 % on a tank "
-                "bottom, -67 % on the bed of a layer 3 L0 deep), or the gated fit: the fit where the fluid spans the "
-                "grain's kernel (position covariance's least eigenvalue >= 0.25 x its largest, Shepard sum >= 0.5), "
-                "the Shepard difference elsewhere (thin sheets and fronts of a few particles, where the fit is "
-                "unstable)."},
-    };
-}
-
 namespace {
-
-Vec3 vec(const CaseFile& cf, const std::string& key) {
-    const auto v = cf.numbers(key);
-    return {v[0], v[1], v[2]};
-}
-
-[[noreturn]] void bad(const CaseFile& cf, const std::string& key, const std::string& value, const std::string& what) {
-    throw InputError(fmt::format("{} = {}: {}", cf.where(key), value, what));
-}
-
-dem::DemParams contactControls(const CaseFile& cf, const std::string& k) {
-    dem::DemParams p;
-    p.normk = cf.has(k + "stiffness") ? -cf.number(k + "stiffness") : cf.number(k + "normk");
-    p.sheark = cf.number(k + "sheark");
-    p.ndamp = cf.number(k + "ndamp");
-    p.tdamp = cf.number(k + "tdamp");
-    p.friction = cf.number(k + "friction");
-    p.rolling_friction = cf.number(k + "rolling_friction");
-    p.wall.friction = cf.number(k + "wall_friction");
-    p.wall.rolling_friction = cf.number(k + "wall_rolling_friction");
-    p.wall.damping = cf.number(k + "eta_df");
-    p.wall.stiffness = cf.optionalNumber(k + "wall_stiffness").value_or(0.0);
-    return p;
-}
-
-std::string controlsText(const dem::DemParams& p) {
-    return fmt::format("{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g}", p.normk,
-                       p.sheark, p.ndamp, p.tdamp, p.friction, p.rolling_friction, p.wall.friction,
-                       p.wall.rolling_friction, p.wall.damping, p.wall.stiffness);
-}
-
+const double inf = std::numeric_limits<double>::infinity();
+const char* runWide = " Run-wide (LS-DYNA *CONTROL_DISCRETE_ELEMENT): every grain material must give the same value.";
 }  // namespace
+
+const ParamGroup<GrainMaterialSpec>& grainMaterialParameters() {
+    static const auto g = declare<GrainMaterialSpec>("grain_material[]", [](ParamGroup<GrainMaterialSpec>& g) {
+        using S = GrainMaterialSpec;
+        using M = dem::GrainMaterial;
+        using D = dem::DemParams;
+        using W = dem::DemWallParams;
+        const Key name = g.text("name", in(&S::material, &M::name),
+                                {.required = true, .doc = "Name the [[grains]] blocks refer to (unique)."});
+        g.number("density", in(&S::material, &M::density),
+                 {.unit = "kg/m3", .min = 0, .max = inf, .minExclusive = true, .doc = "Grain density."});
+        const Key youngs = g.number(
+            "youngs_modulus", in(&S::material, &M::youngs_modulus),
+            {.unit = "Pa", .min = 0, .max = inf, .minExclusive = true,
+             .doc = "Young's modulus E; with poisson it gives the bulk modulus K = E / (3 (1 - 2 nu)) that NORMK "
+                    "scales (PHYSICS.md 3)."});
+        g.number("poisson", in(&S::material, &M::poisson),
+                 {.min = 0, .max = 0.4999, .doc = "Poisson's ratio nu, [0, 0.5)."});
+        const Key bulk = g.number(
+            "bulk_modulus", &S::bulkModulus,
+            {.unit = "Pa", .defaultText = "from youngs_modulus", .min = 0, .max = inf, .minExclusive = true,
+             .doc = "Bulk modulus K directly (then E = 3 K (1 - 2 nu)); do not set youngs_modulus with it."});
+        const Key normk = g.number(
+            "normk", in(&S::contact, &D::normk),
+            {.min = 0, .max = inf, .minExclusive = true,
+             .doc = std::string("NORMK: grain-grain normal stiffness K_n = NORMK K_k R_k K_l R_l / (K_k R_k + K_l "
+                                "R_l).") + runWide});
+        const Key stiffness = g.number(
+            "stiffness", &S::stiffness,
+            {.unit = "N/m", .defaultText = "from normk", .min = 0, .max = inf, .minExclusive = true,
+             .doc = std::string("Direct grain-grain normal stiffness K_n (LS-DYNA NORMK < 0; the paper's lab tests: "
+                                "1e3); replaces normk.") + runWide});
+        const std::vector<Key> controls = {
+            normk, stiffness,
+            g.number("sheark", in(&S::contact, &D::sheark),
+                     {.min = 0, .max = 10, .doc = std::string("SHEARK: tangential stiffness K_s = SHEARK K_n.") + runWide}),
+            g.number("ndamp", in(&S::contact, &D::ndamp),
+                     {.min = 0, .max = 0.999,
+                      .doc = std::string("NDAMP: normal damping, fraction of critical (paper 0.7), [0, 1).") + runWide}),
+            g.number("tdamp", in(&S::contact, &D::tdamp),
+                     {.min = 0, .max = 0.999,
+                      .doc = std::string("TDAMP: tangential damping, fraction of critical (paper 0.4), [0, 1).") +
+                             runWide}),
+            g.number("friction", in(&S::contact, &D::friction),
+                     {.min = 0, .max = 10, .doc = std::string("FRICS: grain-grain Coulomb friction mu_s.") + runWide}),
+            g.number("rolling_friction", in(&S::contact, &D::rolling_friction),
+                     {.min = 0, .max = 1, .doc = std::string("FRICR: grain-grain rolling friction mu_r.") + runWide}),
+            g.number("wall_friction", in(&S::contact, &D::wall, &W::friction),
+                     {.min = 0, .max = 10,
+                      .doc = std::string("Grain-wall Coulomb friction (paper DEM-terrain 1.0).") + runWide}),
+            g.number("wall_rolling_friction", in(&S::contact, &D::wall, &W::rolling_friction),
+                     {.min = 0, .max = 1, .doc = std::string("Grain-wall rolling friction.") + runWide}),
+            g.number("eta_df", in(&S::contact, &D::wall, &W::damping),
+                     {.min = 0, .max = 1,
+                      .doc = std::string("Grain-wall (DEM-FEM) contact damping eta_df, fraction of critical, normal "
+                                         "and tangential.") + runWide}),
+            g.number("wall_stiffness", in(&S::contact, &D::wall, &W::stiffness),
+                     {.unit = "N/m", .defaultText = "penalty rule", .min = 0, .max = inf, .minExclusive = true,
+                      .doc = std::string("Direct grain-wall stiffness K_c; unset: max(alpha K A / l_max, SOFSCL m / "
+                                         "dt_c^2, dt_c the DEM sub-step, following it down slowly) with the "
+                                         "[simulate.contact] penalty_alpha and sofscl (PHYSICS.md 5).") + runWide}),
+        };
+        g.unique(name, "a grain material of that name exists already");
+        for (const Key& k : controls)
+            g.same(k, "a contact control: run-wide (LS-DYNA *CONTROL_DISCRETE_ELEMENT), it must equal the first grain "
+                      "material's");
+
+        g.rule([=](const Check& c, S& m) {
+            if (m.bulkModulus) {
+                if (c.has(youngs)) c.fail(bulk, "give youngs_modulus or bulk_modulus, not both");
+                m.material.youngs_modulus = 3.0 * *m.bulkModulus * (1.0 - 2.0 * m.material.poisson);
+            }
+            if (m.stiffness) {
+                if (c.has(normk)) c.fail(stiffness, "give normk or stiffness, not both");
+                m.contact.normk = -*m.stiffness;
+            }
+        });
+    });
+    return g;
+}
+
+const ParamGroup<GrainBlock, GrainContext>& grainParameters() {
+    static const auto g = declare<GrainBlock, GrainContext>("grains[]", [](ParamGroup<GrainBlock, GrainContext>& g) {
+        using S = GrainBlock;
+        using B = dem::PackedBlock;
+        using Z = dem::SizeDistribution;
+        const Key material =
+            g.text("material", &S::materialName, {.required = true, .doc = "Name of a [[grain_material]]."});
+        const Key lo = g.vector3("min", in(&S::block, &B::lo),
+                                 {.unit = "m", .required = true,
+                                  .doc = "Lower corner [x, y, z] of the box the grains fill (wholly inside)."});
+        const Key hi =
+            g.vector3("max", in(&S::block, &B::hi), {.unit = "m", .required = true, .doc = "Upper corner of the box."});
+        g.choice("packing", in(&S::block, &B::packing),
+                 Names<dem::Packing>{{"lattice", dem::Packing::Lattice}, {"random", dem::Packing::Random}},
+                 {.doc = "lattice: simple cubic lattice with the spacing that gives the porosity (needs porosity >= 1 "
+                         "- pi/6 for equal spheres); random: non-overlapping spheres placed at random until the "
+                         "porosity is reached (jams near 0.62)."});
+        g.number("porosity", in(&S::block, &B::porosity),
+                 {.min = 0, .max = 1, .minExclusive = true, .maxExclusive = true,
+                  .doc = "Void fraction of the box, (0, 1)."});
+        const Key radius = g.number("radius", &S::radius,
+                                    {.unit = "m", .defaultText = "(one of radius, radius_min/max, radii)", .min = 0,
+                                     .max = inf, .minExclusive = true, .doc = "One radius for all grains."});
+        const Key radiusMin = g.number("radius_min", in(&S::block, &B::sizes, &Z::radiusMin),
+                                       {.unit = "m", .defaultText = "(with radius_max)", .min = 0, .max = inf,
+                                        .minExclusive = true, .doc = "Radii uniform in [radius_min, radius_max]."});
+        const Key radiusMax = g.number("radius_max", in(&S::block, &B::sizes, &Z::radiusMax),
+                                       {.unit = "m", .defaultText = "(with radius_min)", .min = 0, .max = inf,
+                                        .minExclusive = true, .doc = "Upper end of the uniform radius range."});
+        const Key radii = g.numbers(
+            "radii", in(&S::block, &B::sizes, &Z::radii),
+            {.unit = "m", .defaultText = "(with fractions)", .min = 0, .minExclusive = true,
+             .doc = "Size classes (a grading curve): radii with the volume (mass) fraction of each in `fractions`."});
+        const Key fractions = g.numbers("fractions", in(&S::block, &B::sizes, &Z::fractions),
+                                        {.defaultText = "(with radii)", .min = 0,
+                                         .doc = "Volume fraction of each class of `radii`, each >= 0, summing to 1."});
+        g.vector3("velocity", in(&S::block, &B::velocity), {.unit = "m/s", .doc = "Initial velocity."});
+        g.integer("seed", in(&S::block, &B::seed),
+                  {.min = 0, .max = 9.0e18, .doc = "Random seed of the radii and (random packing) positions."});
+
+        g.rule([=](const Check& c, S& g, const GrainContext& ctx) {
+            g.key = c.element();
+            if (ctx.dim != 3)
+                c.fail(numericsParameters().key(&solver::SolverConfig::dim), std::to_string(ctx.dim),
+                       fmt::format("{} needs a 3D run: grains are spheres, and their volume cannot enter a plane-flow "
+                                   "porosity",
+                                   g.key));
+            auto it = std::find_if(ctx.materials.begin(), ctx.materials.end(),
+                                   [&](const auto& m) { return m.name == g.materialName; });
+            if (it == ctx.materials.end()) {
+                std::string have;
+                for (const auto& m : ctx.materials) have += (have.empty() ? "" : ", ") + m.name;
+                c.fail(material, fmt::format("unknown grain material (defined: {})",
+                                             have.empty() ? "none: add a [[grain_material]]" : have));
+            }
+            dem::PackedBlock& b = g.block;
+            b.material = int(it - ctx.materials.begin());
+            b.density = it->density;
+            for (int a = 0; a < 3; ++a)
+                if (!(b.hi[a] > b.lo[a])) c.fail(hi, fmt::format("must exceed {} in {}", c.name(lo), "xyz"[a]));
+            const int ways = int(c.has(radius)) + int(c.has(radiusMin) || c.has(radiusMax)) +
+                             int(c.has(radii) || c.has(fractions));
+            if (ways != 1)
+                throw InputError(fmt::format("{}: give exactly one size distribution: radius, or radius_min and "
+                                             "radius_max, or radii with fractions (got {})",
+                                             c.where(), ways));
+            auto& sizes = b.sizes;
+            if (g.radius) {
+                sizes.radii = {*g.radius};
+            } else if (c.has(radii)) {
+                if (sizes.radii.size() == 1 && sizes.fractions.empty()) sizes.fractions = {1.0};
+                if (sizes.radii.size() > 1 && sizes.fractions.size() != sizes.radii.size())
+                    c.fail(fractions, fmt::format("one volume fraction per radius of {} ({} radii)", c.name(radii),
+                                                  sizes.radii.size()));
+                double sum = 0.0;
+                for (double f : sizes.fractions) sum += f;
+                if (sizes.radii.size() > 1 && std::abs(sum - 1.0) > 1e-6)
+                    c.fail(fractions, fmt::format("must sum to 1 (they sum to {})", sum));
+            } else {
+                if (!c.has(radiusMin) || !c.has(radiusMax))
+                    throw InputError(fmt::format("{}: radius_min and radius_max go together", c.where()));
+                if (!(sizes.radiusMax >= sizes.radiusMin))
+                    c.fail(radiusMax, fmt::format("must be at least {} ({})", c.name(radiusMin), sizes.radiusMin));
+            }
+        });
+    });
+    return g;
+}
+
+const ParamGroup<solver::CouplingParams>& couplingParameters() {
+    static const auto g = declare<solver::CouplingParams>("coupling", [](ParamGroup<solver::CouplingParams>& g) {
+        using S = solver::CouplingParams;
+        using F = solver::coupling::GrainFluidParams;
+        using P = solver::coupling::SamplingParams;
+        using PG = solver::coupling::PressureGradient;
+        g.boolean("drag", in(&S::forces, &F::drag),
+                  {.doc = "Fluid drag on the grains (Ergun below porosity 0.8, Wen-Yu with Brown-Lawler C_d above; "
+                          "PHYSICS.md 4)."});
+        g.boolean("buoyancy", in(&S::forces, &F::buoyancy), {.doc = "Buoyancy -V grad p on the grains."});
+        g.boolean("reaction", in(&S::forces, &F::reaction),
+                  {.doc = "The equal and opposite reaction of drag and buoyancy on the fluid (false: one-way "
+                          "coupling)."});
+        g.number("sphericity", in(&S::forces, &F::sphericity),
+                 {.min = 0, .max = 1, .minExclusive = true,
+                  .doc = "Grain sphericity phi, (0, 1]: drag uses the effective diameter phi d."});
+        const Key smoothing = g.number(
+            "smoothing_length", &S::smoothing_length,
+            {.unit = "m", .defaultText = "1.5 x the largest grain diameter", .min = 0, .max = inf, .minExclusive = true,
+             .doc = "Coupling smoothing length h_c (fluid sampled within 2 h_c of a grain). The porosity counts the "
+                    "grain itself, so a lone grain sees 1 - d^3 / (6 h_c^3): keep h_c >= 1.5 d."});
+        g.number("porosity_min", in(&S::sampling, &P::porosity_min),
+                 {.min = 0, .max = 1, .minExclusive = true, .maxExclusive = true,
+                  .doc = "Lower clip of the porosity at a grain, (0, 1)."});
+        Names<PG> gradients;  // the names pressureGradientNamed knows
+        for (const char* n : {"linear_fit", "shepard_difference", "gated_fit"})
+            gradients.emplace_back(n, *solver::coupling::pressureGradientNamed(n));
+        g.choice("pressure_gradient", in(&S::sampling, &P::pressure_gradient), gradients,
+                 {.doc = "Pressure gradient at a grain: kernel-weighted linear fit (exact for hydrostatics next to a "
+                         "wall), PHYSICS.md 4's Shepard difference form (misses buoyancy where the kernel is cut: -30 % "
+                         "on a tank bottom, -67 % on the bed of a layer 3 L0 deep), or the gated fit: the fit where the "
+                         "fluid spans the grain's kernel (position covariance's least eigenvalue >= 0.25 x its largest, "
+                         "Shepard sum >= 0.5), the Shepard difference elsewhere (thin sheets and fronts of a few "
+                         "particles, where the fit is unstable)."});
+        g.rule([=](const Check& c, S& s) {
+            if (!std::isfinite(s.smoothing_length)) c.fail(smoothing, "must be finite");
+        });
+    });
+    return g;
+}
 
 std::vector<std::string> GrainCase::materialNames() const {
     std::vector<std::string> names;
@@ -160,120 +234,38 @@ std::vector<std::string> GrainCase::materialNames() const {
     return names;
 }
 
-GrainCase readGrainCase(const CaseFile& cf, int dim, const Vec3& gravity) {
+GrainCase readGrainCase(const CaseFile& cf, const solver::SolverConfig& config) {
     GrainCase gc;
-    std::set<std::string> names;
-    for (std::size_t i = 0; i < cf.count("grain_material"); ++i) {
-        const std::string k = fmt::format("grain_material[{}].", i);
-        dem::GrainMaterial m;
-        m.name = cf.string(k + "name");
-        if (!names.insert(m.name).second)
-            bad(cf, k + "name", '"' + m.name + '"', "a grain material of that name exists already");
-        m.density = cf.number(k + "density");
-        m.poisson = cf.number(k + "poisson");
-        m.youngs_modulus = cf.number(k + "youngs_modulus");
-        if (cf.has(k + "bulk_modulus")) {
-            if (cf.has(k + "youngs_modulus"))
-                bad(cf, k + "bulk_modulus", fmt::format("{}", cf.number(k + "bulk_modulus")),
-                    "give youngs_modulus or bulk_modulus, not both");
-            m.youngs_modulus = 3.0 * cf.number(k + "bulk_modulus") * (1.0 - 2.0 * m.poisson);
-        }
-        if (cf.has(k + "stiffness") && cf.has(k + "normk"))
-            bad(cf, k + "stiffness", fmt::format("{}", cf.number(k + "stiffness")), "give normk or stiffness, not both");
-        m.validate(cf.where(k.substr(0, k.size() - 1)));
-        const dem::DemParams p = contactControls(cf, k);
-        if (i == 0) gc.dem = p;
-        else if (controlsText(p) != controlsText(gc.dem))
-            bad(cf, k + "name", '"' + m.name + '"',
-                "the contact controls (normk/stiffness, sheark, ndamp, tdamp, friction, rolling_friction, wall_*, "
-                "eta_df) are run-wide and must equal those of grain_material[0]");
-        gc.materials.push_back(m);
+    const std::vector<GrainMaterialSpec> specs = grainMaterialParameters().readAll(cf);
+    for (const auto& m : specs) gc.materials.push_back(m.material);
+    if (!specs.empty()) gc.dem = specs.front().contact;
+    gc.dem.gravity = config.gravity;
+    gc.dem.wall.penalty_alpha = config.contact.penalty_alpha;
+    gc.dem.wall.sofscl = config.contact.sofscl;
+    if (gc.dem.wall.stiffness == 0.0 && gc.dem.wall.penalty_alpha == 0.0 && gc.dem.wall.sofscl == 0.0) {
+        using C = solver::SolverConfig;
+        using P = solver::ContactParams;
+        const auto& numerics = numericsParameters();
+        throw InputError(fmt::format("{}: {} and {} are both 0: the grain-wall contact would have no stiffness; set "
+                                     "one of them, or {}",
+                                     cf.file().string(), numerics.key(in(&C::contact, &P::penalty_alpha)).name(),
+                                     numerics.key(in(&C::contact, &P::sofscl)).name(),
+                                     grainMaterialParameters()
+                                         .key(in(&GrainMaterialSpec::contact, &dem::DemParams::wall,
+                                                 &dem::DemWallParams::stiffness))
+                                         .name()));
     }
-    gc.dem.gravity = gravity;
-    gc.dem.wall.penalty_alpha = cf.number("simulate.contact.penalty_alpha");
-    gc.dem.wall.sofscl = cf.number("simulate.contact.sofscl");
-    gc.dem.validate(cf.where("grain_material[0]"));
 
-    for (std::size_t i = 0; i < cf.count("grains"); ++i) {
-        GrainBlock g;
-        g.key = fmt::format("grains[{}]", i);
-        const std::string k = g.key + ".";
-        if (dim != 3)
-            bad(cf, "simulate.dimension", fmt::format("{}", dim),
-                fmt::format("{} needs a 3D run: grains are spheres, and their volume cannot enter a plane-flow "
-                            "porosity",
-                            g.key));
-        const std::string name = cf.string(k + "material");
-        auto it = std::find_if(gc.materials.begin(), gc.materials.end(), [&](const auto& m) { return m.name == name; });
-        if (it == gc.materials.end()) {
-            std::string have;
-            for (const auto& m : gc.materials) have += (have.empty() ? "" : ", ") + m.name;
-            bad(cf, k + "material", '"' + name + '"',
-                fmt::format("unknown grain material (defined: {})", have.empty() ? "none: add a [[grain_material]]" : have));
-        }
-        dem::PackedBlock& b = g.block;
-        b.material = int(it - gc.materials.begin());
-        b.density = it->density;
-        b.lo = vec(cf, k + "min");
-        b.hi = vec(cf, k + "max");
-        for (int a = 0; a < 3; ++a)
-            if (!(b.hi[a] > b.lo[a]))
-                bad(cf, k + "max", fmt::format("[{}, {}, {}]", b.hi.x(), b.hi.y(), b.hi.z()),
-                    fmt::format("must exceed {}.min in {}", g.key, "xyz"[a]));
-        b.packing = cf.string(k + "packing") == "random" ? dem::Packing::Random : dem::Packing::Lattice;
-        b.porosity = cf.number(k + "porosity");
-        b.velocity = vec(cf, k + "velocity");
-        b.seed = std::uint64_t(cf.integer(k + "seed"));
-        const int ways = int(cf.has(k + "radius")) + int(cf.has(k + "radius_min") || cf.has(k + "radius_max")) +
-                         int(cf.has(k + "radii") || cf.has(k + "fractions"));
-        if (ways != 1)
-            throw InputError(fmt::format("{}: give exactly one size distribution: radius, or radius_min and radius_max, "
-                                         "or radii with fractions (got {})",
-                                         cf.where(g.key), ways));
-        if (cf.has(k + "radius")) b.sizes.radii = {cf.number(k + "radius")};
-        else if (cf.has(k + "radii")) {
-            b.sizes.radii = cf.numbers(k + "radii");
-            b.sizes.fractions = cf.has(k + "fractions") ? cf.numbers(k + "fractions") : std::vector<double>{};
-            if (b.sizes.radii.size() == 1 && b.sizes.fractions.empty()) b.sizes.fractions = {1.0};
-        } else {
-            if (!cf.has(k + "radius_min") || !cf.has(k + "radius_max"))
-                throw InputError(fmt::format("{}: radius_min and radius_max go together", cf.where(g.key)));
-            b.sizes.radiusMin = cf.number(k + "radius_min");
-            b.sizes.radiusMax = cf.number(k + "radius_max");
-        }
-        b.sizes.validate(cf.where(g.key));
-        gc.blocks.push_back(g);
-    }
+    const std::vector<GrainBlock> blocks = grainParameters().readAll(cf, GrainContext{gc.materials, config.dim});
+    gc.blocks = blocks;
     if (!gc.blocks.empty() && gc.materials.empty())
         throw InputError(cf.file().string() + ": [[grains]] without a [[grain_material]]");
+    gc.coupling = couplingParameters().from(cf);
 
-    auto& c = gc.coupling;
-    c.forces.drag = cf.boolean("coupling.drag");
-    c.forces.buoyancy = cf.boolean("coupling.buoyancy");
-    c.forces.reaction = cf.boolean("coupling.reaction");
-    c.forces.sphericity = cf.number("coupling.sphericity");
-    c.smoothing_length = cf.optionalNumber("coupling.smoothing_length").value_or(0.0);
-    c.sampling.porosity_min = cf.number("coupling.porosity_min");
-    // The schema's choices are exactly the names pressureGradientNamed knows.
-    c.sampling.pressure_gradient = solver::coupling::pressureGradientNamed(cf.string("coupling.pressure_gradient")).value();
-    c.validate(cf.file().string() + ": coupling");
+    for (std::size_t i = 0; i < specs.size(); ++i) gc.fingerprint += grainMaterialParameters().fingerprint(specs[i], i);
+    for (std::size_t i = 0; i < blocks.size(); ++i) gc.fingerprint += grainParameters().fingerprint(blocks[i], i);
+    gc.fingerprint += couplingParameters().fingerprint(gc.coupling);
     return gc;
-}
-
-std::string GrainCase::fingerprint() const {
-    if (blocks.empty()) return "";
-    std::string f = " dem=" + controlsText(dem);
-    for (const auto& m : materials)
-        f += fmt::format(" grain_material={}:{:.17g},{:.17g},{:.17g}", m.name, m.density, m.youngs_modulus, m.poisson);
-    for (const auto& g : blocks) {
-        const auto& b = g.block;
-        f += fmt::format(" grains={}:{}:{:.17g}:{}:{}", b.material, int(b.packing), b.porosity, b.seed,
-                         b.sizes.radii.size());
-    }
-    f += fmt::format(" coupling={}{}{}:{:.17g},{:.17g},{:.17g},{}", coupling.forces.drag, coupling.forces.buoyancy,
-                     coupling.forces.reaction, coupling.forces.sphericity, coupling.smoothing_length,
-                     coupling.sampling.porosity_min, int(coupling.sampling.pressure_gradient));
-    return f;
 }
 
 }  // namespace sabo

@@ -5,18 +5,39 @@
 #include <string>
 #include <vector>
 
-#include "pipeline/CaseFile.hpp"
+#include <optional>
+
+#include "pipeline/ParamGroup.hpp"
 #include "solver/CoupledSolver.hpp"
 #include "solver/dem/GrainPacking.hpp"
 
 namespace sabo {
 
-std::vector<ParamSpec> grainParameters();
+// A [[grain_material]] as the case declares it: the material, the contact controls that
+// are run-wide (LS-DYNA *CONTROL_DISCRETE_ELEMENT: every grain material gives the same),
+// and the alternative ways of giving the stiffnesses.
+struct GrainMaterialSpec {
+    solver::dem::GrainMaterial material;
+    solver::dem::DemParams contact;
+    std::optional<double> bulkModulus;  // Pa, instead of youngs_modulus
+    std::optional<double> stiffness;    // N/m, direct K_n instead of normk
+};
 
 struct GrainBlock {
-    std::string key;  // "grains[0]", for messages
+    std::string key;           // "grains[0]", for messages
+    std::string materialName;  // as the case names it
+    std::optional<double> radius;  // m: one radius for all (else the block's size distribution)
     solver::dem::PackedBlock block;
 };
+
+struct GrainContext {
+    const std::vector<solver::dem::GrainMaterial>& materials;
+    int dim = 3;
+};
+
+const ParamGroup<GrainMaterialSpec>& grainMaterialParameters();  // [[grain_material]]
+const ParamGroup<GrainBlock, GrainContext>& grainParameters();  // [[grains]]
+const ParamGroup<solver::CouplingParams>& couplingParameters();  // [coupling]
 
 // Grains placed one by one (a terrain case's sediment zones, pipeline/TerrainSimulate).
 struct SeededGrains {
@@ -34,10 +55,11 @@ struct GrainCase {
     solver::CouplingParams coupling;
     bool empty() const { return blocks.empty() && seeded.empty(); }
     std::vector<std::string> materialNames() const;
-    std::string fingerprint() const;  // physics parameters as text (checkpoint guard)
+    std::string fingerprint;  // "key=value" lines of the grain keys (checkpoint guard)
 };
 
-// dim: the run's dimension (grains need 3D); gravity: the SPH run's, also the grains'.
-GrainCase readGrainCase(const CaseFile& cf, int dim, const solver::Vec3& gravity);
+// config: the SPH run's (grains need 3D; its gravity and the wall penalty scales of
+// [simulate.contact] are the grains' too).
+GrainCase readGrainCase(const CaseFile& cf, const solver::SolverConfig& config);
 
 }  // namespace sabo

@@ -3,12 +3,12 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <set>
 
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
 #include "pipeline/SimulateGeometry.hpp"
+#include "pipeline/SimulateParameters.hpp"
 #include "pipeline/TerrainSimulate.hpp"
 #include "solver/core/ParticleFill.hpp"
 #include "solver/fem/RigidSurface.hpp"
@@ -21,157 +21,41 @@ using solver::Vec3;
 
 namespace {
 
-Vec3 vec(const CaseFile& cf, const std::string& key) {
-    const auto v = cf.numbers(key);
-    return {v[0], v[1], v[2]};
-}
-
 std::string text(const Vec3& v) { return fmt::format("[{}, {}, {}]", v.x(), v.y(), v.z()); }
 
 [[noreturn]] void bad(const CaseFile& cf, const std::string& key, const std::string& value, const std::string& what) {
     throw InputError(fmt::format("{} = {}: {}", cf.where(key), value, what));
 }
 
-void requireKey(const CaseFile& cf, const std::string& key, const std::string& why) {
-    if (!cf.has(key)) throw InputError(fmt::format("{}: required key '{}' is missing ({})", cf.file().string(), key, why));
-}
-
-solver::SolverConfig readConfig(const CaseFile& cf, double particleSpacing) {
-    solver::SolverConfig c;
-    c.dim = static_cast<int>(cf.integer("simulate.dimension"));
-    c.particle_spacing = particleSpacing;
-    c.h_over_L0 = cf.number("simulate.h_over_L0");
-    c.kernel = cf.string("simulate.kernel") == "wendland_c2" ? solver::KernelType::WendlandC2
-                                                             : solver::KernelType::CubicSpline;
-    c.gravity = vec(cf, "simulate.gravity");
-    if (c.dim == 2 && c.gravity.y() != 0.0)
-        bad(cf, "simulate.gravity", text(c.gravity), "the y component must be 0 in a 2D (x-z plane) run");
-    c.cfl = cf.number("simulate.cfl");
-    if (auto d = cf.optionalNumber("simulate.dt_max")) c.dt_max = *d;
-    c.av_alpha = cf.number("simulate.av_alpha");
-    c.av_beta = cf.number("simulate.av_beta");
-    c.delta_sph = cf.number("simulate.delta_sph");
-    c.density_floor = cf.boolean("simulate.density_floor");
-    c.reorder_interval = static_cast<int>(cf.integer("simulate.reorder_interval"));
-    c.contact.penalty_alpha = cf.number("simulate.contact.penalty_alpha");
-    c.contact.sofscl = cf.number("simulate.contact.sofscl");
-    c.contact.friction = cf.number("simulate.contact.friction");
-    c.contact.friction_weakened = cf.number("simulate.contact.friction_weakened");
-    c.contact.friction_weakening_speed = cf.number("simulate.contact.friction_weakening_speed");
-    c.contact.damping_ratio = cf.number("simulate.contact.damping_ratio");
-    c.contact.no_slip = cf.boolean("simulate.contact.no_slip");
-    c.validate(cf.file().string() + ": simulate");
-    return c;
-}
-
 // Materials without c0 (it depends on the velocity scale, known once fluids and walls are).
 std::vector<solver::MaterialParams> readMaterials(const CaseFile& cf) {
-    const std::size_t n = cf.count("material");
-    if (n == 0) throw InputError(cf.file().string() + ": no [[material]] table: simulate needs at least one material");
-    std::vector<solver::MaterialParams> out;
-    std::set<std::string> names;
-    for (std::size_t i = 0; i < n; ++i) {
-        const std::string k = fmt::format("material[{}].", i);
-        solver::MaterialParams m;
-        m.name = cf.string(k + "name");
-        if (!names.insert(m.name).second) bad(cf, k + "name", '"' + m.name + '"', "a material of that name exists already");
-        const std::string model = cf.string(k + "model");
-        m.model = model == "meph" ? solver::MaterialModel::ElasticPlasticHydro : solver::MaterialModel::Null;
-        m.rho0 = cf.number(k + "rho0");
-        m.gamma = cf.number(k + "gamma");
-        m.p_cut = cf.number(k + "p_cut");
-        m.mu = cf.number(k + "mu");
-        m.tau_y = cf.number(k + "tau_y");
-        m.papanastasiou_m = cf.number(k + "papanastasiou_m");
-        m.mu_max = cf.number(k + "mu_max");
-        m.shear_modulus = cf.number(k + "shear_modulus");
-        m.yield_stress = cf.number(k + "yield_stress");
-        m.hardening_modulus = cf.number(k + "hardening_modulus");
-        // Keys of another model are mistakes, not silently ignored settings.
-        auto onlyFor = [&](const char* key, const char* forModel) {
-            if (cf.has(k + key) && model != forModel)
-                bad(cf, k + key, fmt::format("{}", cf.number(k + key)),
-                    fmt::format("only used by model = \"{}\" (this material is \"{}\")", forModel, model));
-        };
-        for (const char* key : {"tau_y", "papanastasiou_m", "mu_max"}) onlyFor(key, "bingham");
-        for (const char* key : {"shear_modulus", "yield_stress", "hardening_modulus"}) onlyFor(key, "meph");
-        if (model == "meph" && !(m.shear_modulus > 0))
-            bad(cf, k + "shear_modulus", fmt::format("{}", m.shear_modulus), "must be > 0 for model = \"meph\"");
-        if (model == "bingham" && !(m.mu_max >= m.mu))
-            bad(cf, k + "mu_max", fmt::format("{}", m.mu_max), fmt::format("must be >= mu ({})", m.mu));
-        out.push_back(m);
-    }
+    std::vector<solver::MaterialParams> out = materialParameters().readAll(cf);
+    if (out.empty())
+        throw InputError(cf.file().string() + ": no [[material]] table: simulate needs at least one material");
     return out;
 }
 
 std::vector<FluidBlock> readFluids(const CaseFile& cf, const std::vector<solver::MaterialParams>& materials,
                                    const solver::SolverConfig& c) {
-    const std::size_t n = cf.count("fluid");
-    if (n == 0) throw InputError(cf.file().string() + ": no [[fluid]] table: simulate needs at least one fluid block");
-    std::vector<FluidBlock> out;
-    const double L0 = c.particle_spacing;
-    for (std::size_t i = 0; i < n; ++i) {
-        FluidBlock b;
-        b.key = fmt::format("fluid[{}]", i);
-        const std::string name = cf.string(b.key + ".material");
-        auto it = std::find_if(materials.begin(), materials.end(), [&](const auto& m) { return m.name == name; });
-        if (it == materials.end()) {
-            std::string have;
-            for (const auto& m : materials) have += (have.empty() ? "" : ", ") + m.name;
-            bad(cf, b.key + ".material", '"' + name + '"', fmt::format("unknown material (defined: {})", have));
-        }
-        b.material = static_cast<int>(it - materials.begin());
-        b.lo = vec(cf, b.key + ".min");
-        b.hi = vec(cf, b.key + ".max");
-        b.velocity = vec(cf, b.key + ".velocity");
-        b.hydrostatic = cf.boolean(b.key + ".hydrostatic");
-        if (c.dim == 2) {
-            b.lo.y() = b.hi.y() = 0.0;
-            if (b.velocity.y() != 0.0)
-                bad(cf, b.key + ".velocity", text(b.velocity), "the y component must be 0 in a 2D run");
-        }
-        for (int k = 0; k < 3; ++k) {
-            if (c.dim == 2 && k == 1) continue;
-            const char axis = "xyz"[k];
-            const double extent = b.hi[k] - b.lo[k];
-            if (!(extent > 0))
-                bad(cf, b.key + ".max", text(b.hi), fmt::format("must exceed {}.min {} in {}", b.key, text(b.lo), axis));
-            if (L0 > extent * (1 + 1e-9))
-                bad(cf, "simulate.particle_spacing", fmt::format("{}", L0),
-                    fmt::format("larger than the fluid domain: {} is only {} m across in {}", b.key, extent, axis));
-            const double cells = extent / L0;
-            if (std::abs(cells - std::round(cells)) > 1e-6)
-                spdlog::warn("{}: {} is {} m across in {}, not a multiple of L0 = {} m: it is filled with {} layers "
-                             "({} m)",
-                             cf.where(b.key), b.key, extent, axis, L0, std::lround(cells), std::lround(cells) * L0);
-        }
-        out.push_back(b);
-    }
-    return out;
+    if (fluidParameters().count(cf) == 0)
+        throw InputError(cf.file().string() + ": no [[fluid]] table: simulate needs at least one fluid block");
+    return fluidParameters().readAll(cf, FluidContext{materials, c});
 }
 
 std::vector<RigidPart> readRigids(const CaseFile& cf, const solver::SolverConfig& c) {
     std::vector<RigidPart> out;
-    std::set<std::string> names;
     const int dim = c.dim;
     const double L0 = c.particle_spacing;
-    for (std::size_t i = 0; i < cf.count("rigid"); ++i) {
+    const std::vector<RigidSpec> specs = rigidParameters().readAll(cf, c);
+    for (std::size_t i = 0; i < specs.size(); ++i) {
+        const RigidSpec& spec = specs[i];
         RigidPart r;
-        r.key = fmt::format("rigid[{}]", i);
-        r.name = cf.string(r.key + ".name");
-        r.type = cf.string(r.key + ".type");
-        if (!names.insert(r.name).second)
-            bad(cf, r.key + ".name", '"' + r.name + '"', "a rigid part of that name exists already");
-        const std::string why = fmt::format("type = \"{}\" needs it", r.type);
+        r.key = fmt::format("{}[{}]", rigidParameters().array(), i);
+        r.name = spec.name;
+        r.type = spec.type;
         if (r.type == "open_tank" || r.type == "box") {
-            requireKey(cf, r.key + ".min", why);
-            requireKey(cf, r.key + ".max", why);
-            Vec3 lo = vec(cf, r.key + ".min"), hi = vec(cf, r.key + ".max");
+            Vec3 lo = spec.min, hi = spec.max;
             if (dim == 2) lo.y() = -L0, hi.y() = L0;  // plane walls span the particle plane y = 0
-            for (int k = 0; k < 3; ++k)
-                if (!(hi[k] > lo[k]))
-                    bad(cf, r.key + ".max", text(vec(cf, r.key + ".max")),
-                        fmt::format("must exceed {}.min in {}", r.key, "xyz"[k]));
             if (r.type == "open_tank") {
                 r.surface = solver::openBox(lo, hi, dim, r.name + ".");
                 r.forbidden = [lo, hi, dim](const Vec3& x) {
@@ -186,13 +70,10 @@ std::vector<RigidPart> readRigids(const CaseFile& cf, const solver::SolverConfig
                 };
             }
         } else if (r.type == "cylinder" || r.type == "drum") {
-            for (const char* k : {".center", ".radius", ".height"}) requireKey(cf, r.key + k, why);
-            const char axis = cf.string(r.key + ".axis")[0];
-            if (dim == 2 && axis != 'y')
-                bad(cf, r.key + ".axis", fmt::format("\"{}\"", axis), "a 2D (x-z plane) run needs axis = \"y\"");
-            Vec3 base = vec(cf, r.key + ".center");
-            const double radius = cf.number(r.key + ".radius");
-            double height = cf.number(r.key + ".height");
+            const char axis = spec.axis[0];
+            Vec3 base = spec.center;
+            const double radius = spec.radius;
+            double height = spec.height;
             if (dim == 2) base.y() = -L0, height = 2 * L0;
             // Facets about L0 long: the polygon then deviates from the circle by < L0/8.
             const int segments = std::max(12, int(std::ceil(2 * 3.141592653589793 * radius / L0)));
@@ -209,65 +90,17 @@ std::vector<RigidPart> readRigids(const CaseFile& cf, const solver::SolverConfig
                 return drum ? !inside : inside;
             };
             r.clipsBlocks = drum;
-            const Vec3 omega = vec(cf, r.key + ".angular_velocity");
-            if (omega.squaredNorm() > 0.0) {
-                if (std::abs(omega.dot(Vec3::Unit(k))) < omega.norm() * (1 - 1e-12))
-                    bad(cf, r.key + ".angular_velocity", text(omega),
-                        fmt::format("must lie along the part's axis ({}): only a spin about its own axis leaves the "
-                                    "surface in place",
-                                    axis));
+            if (spec.angularVelocity.squaredNorm() > 0.0) {  // along the axis: the declaration checks it
                 r.surface.spinCenter = base;
-                r.surface.spinOmega = omega;
+                r.surface.spinOmega = spec.angularVelocity;
             }
         } else {  // mesh
-            requireKey(cf, r.key + ".file", why);
-            requireKey(cf, r.key + ".group", why);
-            r.surface = meshGroup(cf.path(r.key + ".file"), cf.string(r.key + ".group"), r.name,
-                                  cf.where(r.key + ".file"));
+            r.surface = meshGroup(spec.file, spec.group, r.name,
+                                  cf.where(rigidParameters().key(&RigidSpec::file).at(i)));
         }
-        if (!r.clipsBlocks && r.type != "cylinder" && vec(cf, r.key + ".angular_velocity").squaredNorm() > 0.0)
-            bad(cf, r.key + ".angular_velocity", text(vec(cf, r.key + ".angular_velocity")),
-                fmt::format("only a cylinder or drum can spin (this part is a {})", r.type));
         out.push_back(std::move(r));
     }
     return out;
-}
-
-// simulate.outflow_*: terrain cases default to the terrain's footprint and a 10 m net below
-// its lowest point (their flow runs off the mapped area); generic cases have none unless set.
-SimulationCase::OutflowRule readOutflow(const CaseFile& cf, const SimulationCase& sc, bool terrain) {
-    SimulationCase::OutflowRule r;
-    r.part = cf.has("simulate.outflow_part") ? cf.string("simulate.outflow_part") : terrain ? "terrain" : "";
-    if (!r.part.empty()) {
-        std::vector<std::string> names;
-        bool found = false;
-        for (const auto& rigid : sc.rigids)
-            for (std::size_t p = 0; p < rigid.surface.partNames.size(); ++p) {
-                names.push_back(rigid.surface.partNames[p]);
-                if (names.back() != r.part) continue;
-                found = true;
-                if (solver::PlanFootprint(rigid.surface, int(p)).empty())
-                    bad(cf, "simulate.outflow_part", fmt::format("\"{}\"", r.part),
-                        "this part covers no area seen from above (a vertical wall): name a floor or terrain");
-            }
-        if (!found)
-            bad(cf, "simulate.outflow_part", fmt::format("\"{}\"", r.part),
-                fmt::format("no wall part of that name (parts: {}); \"\" for none",
-                            names.empty() ? "none" : fmt::format("{}", fmt::join(names, ", "))));
-    }
-    if (cf.has("simulate.outflow_box")) {
-        const auto v = cf.numbers("simulate.outflow_box");
-        for (int k = 0; k < 3; ++k)
-            if (!(v[k] < v[k + 3]) && !(k == 1 && sc.config.dim == 2))
-                bad(cf, "simulate.outflow_box", fmt::format("[{}]", fmt::join(v, ", ")),
-                    "expected [xmin, ymin, zmin, xmax, ymax, zmax] with each min < its max");
-        r.box = std::array<double, 6>{v[0], v[1], v[2], v[3], v[4], v[5]};
-    }
-    if (cf.has("simulate.outflow_depth")) r.depth = cf.number("simulate.outflow_depth");
-    else if (terrain) r.depth = 10.0;
-    if (std::isfinite(r.depth) && sc.rigids.empty())
-        bad(cf, "simulate.outflow_depth", fmt::format("{}", r.depth), "measured from the lowest wall node: the case has no walls");
-    return r;
 }
 
 }  // namespace
@@ -298,36 +131,30 @@ std::shared_ptr<const solver::OutflowBoundary> outflowBoundary(const SimulationC
 }
 
 SimulationCase readSimulationCase(const CaseFile& cf, const SimulationInputs& in) {
-    cf.requireTable("simulate", "`pipeline simulate` needs [simulate] with particle_spacing and end_time");
+    const auto& run = runParameters();
+    const Key spacing = numericsParameters().key(&solver::SolverConfig::particle_spacing);
+    const Key endTime = run.key(&SimulationCase::endTime);
+    cf.requireTable(run.table(), fmt::format("`pipeline simulate` needs [{}] with {} and {}", run.table(),
+                                             spacing.name(), endTime.name()));
     const bool terrain = isTerrainCase(cf);
-    if (!terrain) requireKey(cf, "simulate.particle_spacing", "the initial particle spacing L0, m");
-    else if (cf.has("simulate.particle_spacing"))
-        bad(cf, "simulate.particle_spacing", fmt::format("{}", cf.number("simulate.particle_spacing")),
-            "a terrain case (one with [terrain]) seeds its slurry at seeding.particle_spacing; set that instead");
-    requireKey(cf, "simulate.end_time", "the simulated time to run, s");
     SimulationCase sc;
     sc.file = cf.file().string();
-    sc.config = readConfig(cf, cf.number(terrain ? "seeding.particle_spacing" : "simulate.particle_spacing"));
+    numericsParameters().read(cf, sc.config);
+    run.read(cf, sc, RunContext{terrain});
     sc.materials = readMaterials(cf);
+    const SeedingOptions seeding = terrain ? seedingParameters().from(cf) : SeedingOptions{};
     if (terrain) {
-        readTerrainCase(cf, in, sc);
+        readTerrainCase(cf, in, seeding, sc);
     } else {
-        if (!in.scenario.empty() && !cf.strings(fmt::format("scenario[{}].remove_structures", findScenario(cf, in.scenario))).empty())
-            bad(cf, fmt::format("scenario[{}].remove_structures", findScenario(cf, in.scenario)), "[...]",
-                "only terrain cases (with [terrain]) have structures to remove");
+        if (!in.scenario.empty() && !scenario(cf, in.scenario).removeStructures.empty())
+            bad(cf, scenarioParameters().key(&ScenarioSpec::removeStructures).at(findScenario(cf, in.scenario)),
+                "[...]", "only terrain cases (with [terrain]) have structures to remove");
         sc.fluids = readFluids(cf, sc.materials, sc.config);
         sc.rigids = readRigids(cf, sc.config);
     }
-    sc.grains = readGrainCase(cf, sc.config.dim, sc.config.gravity);
-    if (terrain) addSedimentGrains(cf, sc);
-    sc.endTime = cf.number("simulate.end_time");
-    sc.outputInterval = cf.optionalNumber("simulate.output_interval").value_or(sc.endTime / 50.0);
-    sc.probeInterval = cf.optionalNumber("simulate.probe_interval").value_or(sc.outputInterval / 10.0);
-    sc.checkpointInterval = cf.optionalNumber("simulate.checkpoint_interval").value_or(sc.outputInterval);
-    sc.threads = static_cast<int>(cf.integer("simulate.threads"));
-    sc.rest = {cf.boolean("simulate.stop_at_rest"), cf.number("simulate.rest_speed"),
-               cf.number("simulate.rest_mass_fraction"), cf.number("simulate.rest_duration")};
-    sc.outflow = readOutflow(cf, sc, terrain);
+    sc.grains = readGrainCase(cf, sc.config);
+    if (terrain) addSedimentGrains(cf, seeding, sc);
+    outflowParameters().read(cf, sc.outflow, OutflowContext{terrain, sc.config.dim, sc.rigids});
 
     // Velocity scale: free fall from the highest fluid point to the lowest point of the
     // case, plus the initial kinetic energy, heights measured against gravity.
@@ -358,62 +185,44 @@ SimulationCase readSimulationCase(const CaseFile& cf, const SimulationInputs& in
     for (const auto& r : sc.rigids)
         for (const Vec3& x : r.surface.nodes) low = std::min(low, x.dot(up));
     sc.fallHeight = top - low;
-    if (cf.has("simulate.velocity_scale")) {
-        sc.velocityScale = cf.number("simulate.velocity_scale");
-    } else {
+    const std::string velocityScale = run.key(&SimulationCase::velocityScale).name();
+    if (!cf.has(velocityScale)) {
         sc.velocityScale = std::sqrt(2.0 * gNorm * sc.fallHeight + v0 * v0);
         if (!(sc.velocityScale > 0))
-            throw InputError(fmt::format("{}: no gravity and no initial velocity: set simulate.velocity_scale (m/s)",
-                                         cf.file().string()));
+            throw InputError(fmt::format("{}: no gravity and no initial velocity: set {} (m/s)", cf.file().string(),
+                                         velocityScale));
     }
+    const Key c0 = materialParameters().key(&solver::MaterialParams::c0);
     for (std::size_t i = 0; i < sc.materials.size(); ++i) {
-        const std::string key = fmt::format("material[{}].c0", i);
         auto& m = sc.materials[i];
         const double least = 10.0 * sc.velocityScale;
-        m.c0 = cf.optionalNumber(key).value_or(least);
+        if (!cf.has(c0.at(i))) m.c0 = least;
         if (m.c0 < least * (1 - 1e-12))
-            bad(cf, key, fmt::format("{}", m.c0),
+            bad(cf, c0.at(i), fmt::format("{}", m.c0),
                 fmt::format("below 10 x the velocity scale {:.4g} m/s ({}): material '{}' needs c0 >= {:.4g} m/s for "
                             "the weakly compressible run to stay within about 1% density error",
                             sc.velocityScale,
-                            cf.has("simulate.velocity_scale")
-                                ? "simulate.velocity_scale"
-                                : fmt::format("free fall sqrt(2 g H) over H = {:.4g} m", sc.fallHeight),
+                            cf.has(velocityScale) ? velocityScale
+                                                  : fmt::format("free fall sqrt(2 g H) over H = {:.4g} m", sc.fallHeight),
                             m.name, least));
-        m.validate(fmt::format("{}: material[{}] '{}'", cf.file().string(), i, m.name));
+    }
+
+    // The checkpoint guard: every declared key the run's physics depends on, and the walls.
+    sc.fingerprint = numericsParameters().fingerprint(sc.config) + run.fingerprint(sc) +
+                     outflowParameters().fingerprint(sc.outflow);
+    for (std::size_t i = 0; i < sc.materials.size(); ++i)
+        sc.fingerprint += materialParameters().fingerprint(sc.materials[i], i);
+    for (std::size_t i = 0; i < sc.fluids.size(); ++i) sc.fingerprint += fluidParameters().fingerprint(sc.fluids[i], i);
+    if (terrain) sc.fingerprint += seedingParameters().fingerprint(seeding);
+    sc.fingerprint += sc.grains.fingerprint;
+    for (const auto& r : sc.rigids) {
+        sc.fingerprint += fmt::format("{} '{}'={}:{} triangles", r.key, r.name, r.type, r.surface.triangles.size());
+        if (r.surface.spinning())
+            sc.fingerprint += fmt::format(":spin={:.17g},{:.17g},{:.17g}", r.surface.spinOmega.x(),
+                                          r.surface.spinOmega.y(), r.surface.spinOmega.z());
+        sc.fingerprint += "\n";
     }
     return sc;
-}
-
-std::string SimulationCase::fingerprint() const {
-    const auto& c = config;
-    std::string f = fmt::format("dim={} L0={:.17g} h/L0={:.17g} kernel={} g={:.17g},{:.17g},{:.17g} cfl={:.17g} "
-                                "dtmax={:.17g} av={:.17g},{:.17g} delta={:.17g} reorder={} contact={:.17g},{:.17g},"
-                                "{:.17g},{:.17g}",
-                                c.dim, c.particle_spacing, c.h_over_L0, int(c.kernel), c.gravity.x(), c.gravity.y(),
-                                c.gravity.z(), c.cfl, c.dt_max, c.av_alpha, c.av_beta, c.delta_sph, c.reorder_interval,
-                                c.contact.penalty_alpha, c.contact.sofscl, c.contact.friction, c.contact.damping_ratio);
-    if (c.contact.no_slip) f += " no_slip";
-    // Only when on, so checkpoints of constant-mu runs still resume.
-    if (std::isfinite(c.contact.friction_weakening_speed))
-        f += fmt::format(" friction_weakening={:.17g},{:.17g}", c.contact.friction_weakened,
-                         c.contact.friction_weakening_speed);
-    if (!c.density_floor) f += " no_density_floor";
-    if (outflow.active())
-        f += fmt::format(" outflow={}:{}:{:.17g}", outflow.part,
-                         outflow.box ? fmt::format("{:.17g}", fmt::join(*outflow.box, ",")) : "", outflow.depth);
-    for (const auto& m : materials)
-        f += fmt::format(" material={}:{}:{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},{:.17g},"
-                         "{:.17g},{:.17g}",
-                         m.name, int(m.model), m.rho0, m.c0, m.gamma, m.p_cut, m.mu, m.tau_y, m.papanastasiou_m,
-                         m.mu_max, m.shear_modulus, m.yield_stress, m.hardening_modulus);
-    for (const auto& r : rigids) {
-        f += fmt::format(" rigid={}:{}:{}", r.name, r.type, r.surface.triangles.size());
-        if (r.surface.spinning())
-            f += fmt::format(":spin={:.17g},{:.17g},{:.17g}", r.surface.spinOmega.x(), r.surface.spinOmega.y(),
-                             r.surface.spinOmega.z());
-    }
-    return f + grains.fingerprint();
 }
 
 namespace {
@@ -556,9 +365,12 @@ std::unique_ptr<solver::CoupledSolver> buildCoupledSolver(const SimulationCase& 
         run->setOutflow(outflow);
         // Nothing may start outside (it would be outflow at once): checked before any output.
         if (fillParticles) {
-            const std::string remedy = fmt::format("move it inside the model or widen the boundary (simulate.outflow_part "
-                                                   "\"{}\", outflow_box, outflow_depth)",
-                                                   sc.outflow.part);
+            using R = SimulationCase::OutflowRule;
+            const auto& keys = outflowParameters();
+            const std::string remedy =
+                fmt::format("move it inside the model or widen the boundary ({} \"{}\", {}, {})",
+                            keys.key(&R::part).name(), sc.outflow.part, keys.key(&R::box).name(),
+                            keys.key(&R::depth).name());
             solver::requireInside(*outflow, run->sph().particles().x, run->sph().particles().id,
                                   sc.file + ": fluid particle", remedy);
             solver::requireInside(*outflow, run->dem().grains().x, run->dem().grains().id, sc.file + ": grain",

@@ -1,9 +1,10 @@
 #pragma once
-// The simulate case read from the case file and checked before any work: every rule the
-// schema cannot express (a fluid block's material exists, L0 fits the fluid blocks, c0
-// is at least 10 x the case's velocity scale, meshes and their groups exist, fluid and
-// walls do not overlap). Errors are sabo::InputError naming the file, the key and the
-// value, e.g. "case.toml: material[0].c0 = 5: below 10 x velocity scale ...".
+// The simulate case read from the case file (through the declarations of
+// SimulateParameters.hpp, whose rules check what one key's range cannot: a fluid block's
+// material exists, L0 fits the fluid blocks) and checked before any work for what needs
+// more than the keys: c0 is at least 10 x the case's velocity scale, meshes and their
+// groups exist, fluid and walls do not overlap. Errors are sabo::InputError naming the
+// file, the key and the value, e.g. "case.toml: material[0].c0 = 5: below 10 x velocity scale ...".
 #include <array>
 #include <cmath>
 #include <filesystem>
@@ -23,9 +24,10 @@
 namespace sabo {
 
 struct FluidBlock {
-    std::string key;  // "fluid[0]", for messages
-    int material = 0;
-    solver::Vec3 lo, hi, velocity;
+    std::string key;           // "fluid[0]", for messages
+    std::string materialName;  // as the case names it
+    int material = 0;          // its index in SimulationCase::materials
+    solver::Vec3 lo = solver::Vec3::Zero(), hi = solver::Vec3::Zero(), velocity = solver::Vec3::Zero();
     bool hydrostatic = true;
 };
 
@@ -103,8 +105,10 @@ struct SimulationCase {
     } outflow;
     double velocityScale = 0, fallHeight = 0;  // m/s, m
     int threads = 0;
-    // Physics parameters as text: a checkpoint of a different case must not be resumed.
-    std::string fingerprint() const;
+    // "key=value" lines of every declared key that is not run control, and one line per
+    // rigid part: a checkpoint of a different case must not be resumed (fingerprintChanges
+    // names the keys that differ).
+    std::string fingerprint;
 };
 
 // Reads and checks everything that needs no particles (a terrain case also loads

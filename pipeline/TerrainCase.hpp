@@ -21,7 +21,7 @@
 namespace sabo {
 
 struct TerrainCaseOptions {
-    double particleSpacing = 0.8;  // L0 of the slurry, m
+    double particleSpacing = 0.0;  // L0 of the slurry, m (the case's simulate.particle_spacing)
     seeding::FillRule sourceFill = seeding::FillRule::Level;
     double grainSpacing = 1.5;     // m
     double grainRadiusSpread = 0.05;

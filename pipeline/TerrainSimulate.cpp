@@ -7,7 +7,9 @@
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
+#include "pipeline/MeasureParameters.hpp"
 #include "pipeline/SimulateGeometry.hpp"
+#include "pipeline/SimulateParameters.hpp"
 #include "pipeline/TerrainCase.hpp"
 #include "solver/io/Hdf5.hpp"
 #include "solver/sph/Murnaghan.hpp"
@@ -22,50 +24,51 @@ bool isTerrainCase(const CaseFile& cf) { return cf.hasTable("terrain"); }
 
 std::size_t findScenario(const CaseFile& cf, const std::string& name) {
     std::vector<std::string> names;
-    for (std::size_t i = 0; i < cf.count("scenario"); ++i) {
-        names.push_back(cf.string(fmt::format("scenario[{}].name", i)));
-        if (names.back() == name) return i;
+    for (const ScenarioSpec& s : scenarioParameters().readAll(cf)) {
+        names.push_back(s.name);
+        if (names.back() == name) return names.size() - 1;
     }
     throw InputError(fmt::format("{}: --scenario {}: no [[scenario]] with name = \"{}\" (scenario names: {})",
                                  cf.file().string(), name, name, names.empty() ? "none" : fmt::format("{}", fmt::join(names, ", "))));
 }
 
+ScenarioSpec scenario(const CaseFile& cf, const std::string& name) {
+    return scenarioParameters().readAll(cf).at(findScenario(cf, name));
+}
+
 std::vector<std::string> scenarioOverrides(const CaseFile& cf, const std::string& name) {
     if (name.empty()) return {};
-    return cf.strings(fmt::format("scenario[{}].set", findScenario(cf, name)));
+    return scenario(cf, name).set;
 }
 
 std::string simulateStageName(const std::string& scenario) {
     return scenario.empty() ? "simulate" : "simulate-" + scenario;
 }
 
-void readTerrainCase(const CaseFile& cf, const SimulationInputs& in, SimulationCase& sc) {
+void readTerrainCase(const CaseFile& cf, const SimulationInputs& in, const SeedingOptions& seeding,
+                     SimulationCase& sc) {
     const std::string file = cf.file().string();
-    for (const char* unused : {"fluid", "rigid"})
+    for (const std::string unused : {fluidParameters().array(), rigidParameters().array()})
         if (cf.count(unused))
             throw InputError(fmt::format("{}: [[{}]]: not used by a terrain case (one with [terrain]): its fluid is "
                                          "seeded from the source zone and its walls are build-terrain's meshes; "
                                          "remove the [[{}]] tables",
                                          file, unused, unused));
+    const auto& numerics = numericsParameters();
     if (sc.config.dim != 3)
-        throw InputError(fmt::format("{}: simulate.dimension = {}: a terrain case runs in 3D (set 3)", file,
-                                     sc.config.dim));
+        throw InputError(fmt::format("{}: {} = {}: a terrain case runs in 3D (set 3)", file,
+                                     numerics.key(&solver::SolverConfig::dim).name(), sc.config.dim));
     if (sc.config.gravity.x() != 0 || sc.config.gravity.y() != 0 || !(sc.config.gravity.z() < 0))
-        throw InputError(fmt::format("{}: simulate.gravity: a terrain case needs gravity along -z (elevations are z)",
-                                     file));
+        throw InputError(fmt::format("{}: {}: a terrain case needs gravity along -z (elevations are z)", file,
+                                     numerics.key(&solver::SolverConfig::gravity).name()));
     if (in.buildDir.empty()) throw std::logic_error("readTerrainCase: no build-terrain folder given");
 
-    TerrainCaseOptions o;
-    o.particleSpacing = cf.number("seeding.particle_spacing");
-    o.sourceFill = seeding::fillRuleFromString(cf.string("seeding.source_fill"), cf.where("seeding.source_fill"));
-    o.grainSpacing = cf.number("seeding.grain_spacing");
-    o.grainRadiusSpread = cf.number("seeding.grain_radius_spread");
-    o.seed = static_cast<std::uint64_t>(cf.integer("seeding.seed"));
+    TerrainCaseOptions o = seeding.zones;
+    o.particleSpacing = sc.config.particle_spacing;
     TerrainRun run;
     run.scenario = in.scenario;
     if (!in.scenario.empty()) {
-        const std::size_t k = findScenario(cf, in.scenario);
-        o.removeStructures = cf.strings(fmt::format("scenario[{}].remove_structures", k));
+        o.removeStructures = scenario(cf, in.scenario).removeStructures;
         run.removedStructures = o.removeStructures;
     }
     spdlog::info("simulate: terrain case from {} (build-terrain's outputs){}", in.buildDir.string(),
@@ -76,8 +79,11 @@ void readTerrainCase(const CaseFile& cf, const SimulationInputs& in, SimulationC
     } catch (const InputError& e) {
         std::string msg = e.what();
         if (msg.find("scenario removes") != std::string::npos)
-            throw InputError(fmt::format("{}: scenario[{}].remove_structures: {}", file,
-                                         findScenario(cf, in.scenario), msg));
+            throw InputError(fmt::format("{}: {}: {}", file,
+                                         scenarioParameters()
+                                             .key(&ScenarioSpec::removeStructures)
+                                             .at(findScenario(cf, in.scenario)),
+                                         msg));
         if (msg.find("run `pipeline build-terrain`") != std::string::npos)
             throw InputError(fmt::format("{} (a terrain case simulates over build-terrain's outputs in the same "
                                          "--out folder: `pipeline build-terrain --case {} --out {}`)",
@@ -89,7 +95,7 @@ void readTerrainCase(const CaseFile& cf, const SimulationInputs& in, SimulationC
     run.crsName = tc.dem.crs().name();
     run.crsWkt = tc.dem.crs().wkt();
     run.dem = tc.dem;
-    run.monitorRadius = cf.number("analyse.monitor_radius");  // probes and analyse measure alike
+    run.monitorRadius = readMeasureSettings(cf).monitorRadius;  // probes and analyse measure alike
     if (auto c = tc.zones.withRole(ZoneRole::Centreline); !c.empty())
         for (Vec2 p : c.front()->line) run.thalweg.push_back({p.x - tc.origin.x, p.y - tc.origin.y});
     for (const Zone* z : tc.zones.withRole(ZoneRole::Monitor))
@@ -124,7 +130,7 @@ void readTerrainCase(const CaseFile& cf, const SimulationInputs& in, SimulationC
     SeededFluid f;
     f.key = fmt::format("source zone '{}'", source.name);
     f.material = static_cast<int>(m - sc.materials.begin());
-    f.hydrostatic = cf.boolean("seeding.hydrostatic");
+    f.hydrostatic = seeding.hydrostatic;
     for (const auto& x : tc.slurry.positions) f.positions.emplace_back(x[0], x[1], x[2]);
     sc.seeded.push_back(std::move(f));
 
@@ -136,14 +142,15 @@ void readTerrainCase(const CaseFile& cf, const SimulationInputs& in, SimulationC
     sc.terrain = std::move(run);
 }
 
-void addSedimentGrains(const CaseFile& cf, SimulationCase& sc) {
+void addSedimentGrains(const CaseFile& cf, const SeedingOptions& seeding, SimulationCase& sc) {
     if (!sc.terrain || sc.grains.materials.empty()) return;
     std::vector<std::string> names = sc.grains.materialNames();
-    const std::string want = cf.has("seeding.grain_material") ? cf.string("seeding.grain_material") : names.front();
+    const std::string want = seeding.grainMaterial.value_or(names.front());
     const auto m = std::find(names.begin(), names.end(), want);
     if (m == names.end())
-        throw InputError(fmt::format("{}: seeding.grain_material = \"{}\": no [[grain_material]] of that name (defined: {})",
-                                     cf.file().string(), want, fmt::join(names, ", ")));
+        throw InputError(fmt::format("{} = \"{}\": no [[grain_material]] of that name (defined: {})",
+                                     cf.where(seedingParameters().key(&SeedingOptions::grainMaterial).name()), want,
+                                     fmt::join(names, ", ")));
     for (const auto& s : sc.terrain->sediments)
         sc.grains.seeded.push_back({fmt::format("sediment zone '{}'", s.zone), int(m - names.begin()), s.centres, s.radii});
 }

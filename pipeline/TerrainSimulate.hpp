@@ -15,17 +15,35 @@
 #include <string>
 #include <vector>
 
-#include "pipeline/CaseFile.hpp"
+#include <optional>
+
+#include "pipeline/ParamGroup.hpp"
 #include "pipeline/SimulateSetup.hpp"
+#include "pipeline/TerrainCase.hpp"
 
 namespace sabo {
 
-std::vector<ParamSpec> terrainSimulateParameters();  // [seeding], [[scenario]]
+// [seeding]: how a terrain case fills its zones (the slurry's L0 is simulate.particle_spacing).
+struct SeedingOptions {
+    TerrainCaseOptions zones;   // the fill rule, grain lattice and seed (not its particleSpacing)
+    bool hydrostatic = true;    // the slurry starts in hydrostatic balance
+    std::optional<std::string> grainMaterial;  // of the sediment zones' grains; none: the first [[grain_material]]
+};
+
+// A [[scenario]]: a named variant of the case.
+struct ScenarioSpec {
+    std::string name, description;
+    std::vector<std::string> removeStructures, set;
+};
+
+const ParamGroup<SeedingOptions>& seedingParameters();   // [seeding]
+const ParamGroup<ScenarioSpec>& scenarioParameters();    // [[scenario]]
 
 bool isTerrainCase(const CaseFile& cf);  // has a [terrain] table
 
 // Index of the [[scenario]] named `name`; throws InputError listing the names there are.
 std::size_t findScenario(const CaseFile& cf, const std::string& name);
+ScenarioSpec scenario(const CaseFile& cf, const std::string& name);  // the [[scenario]] named `name`
 // The scenario's `set` overrides ("key=value"); empty for name "".
 std::vector<std::string> scenarioOverrides(const CaseFile& cf, const std::string& name);
 // Output stage name: "simulate" or "simulate-NAME".
@@ -33,9 +51,9 @@ std::string simulateStageName(const std::string& scenario);
 
 // Loads build-terrain's outputs from in.buildDir (InputError with the command to run
 // when they are missing), applies the scenario's remove_structures, and fills sc.rigids
-// (part "terrain" and each kept structure), sc.seeded (the slurry, material named by
-// the source zone's `material` attribute) and sc.terrain.
-void readTerrainCase(const CaseFile& cf, const SimulationInputs& in, SimulationCase& sc);
+// (part "terrain" and each kept structure), sc.seeded (the slurry at sc.config's particle
+// spacing, material named by the source zone's `material` attribute) and sc.terrain.
+void readTerrainCase(const CaseFile& cf, const SimulationInputs& in, const SeedingOptions& seeding, SimulationCase& sc);
 
 // Appends a seeded block at rest, mass rho0 L0^3 each; hydrostatic per lattice column
 // (gravity along -z, PHYSICS.md 2: Murnaghan inverted at p = rho0 g depth below the
@@ -49,8 +67,8 @@ void addSeededFluid(solver::Particles& p, const SeededFluid& f, const solver::Ma
 void writeGrains(const std::filesystem::path& dir, const TerrainRun& run);
 
 // With a [[grain_material]] in the case, the sediment zones' grains join the run
-// (sc.grains.seeded, material seeding.grain_material); without one they are only written
+// (sc.grains.seeded, material seeding.grainMaterial); without one they are only written
 // for inspection. Call after readGrainCase.
-void addSedimentGrains(const CaseFile& cf, SimulationCase& sc);
+void addSedimentGrains(const CaseFile& cf, const SeedingOptions& seeding, SimulationCase& sc);
 
 }  // namespace sabo

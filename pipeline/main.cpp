@@ -12,8 +12,10 @@
 #include "pipeline/Analyse.hpp"
 #include "pipeline/BuildRigidMeshes.hpp"
 #include "pipeline/BuildTerrain.hpp"
+#include "pipeline/CaseInfo.hpp"
 #include "pipeline/CaseSchema.hpp"
 #include "pipeline/Simulate.hpp"
+#include "pipeline/SimulateParameters.hpp"
 #include "pipeline/TerrainSimulate.hpp"
 #include "core/Error.hpp"
 
@@ -55,7 +57,7 @@ sabo::CaseFile loadCase(const CommonOptions& o, const std::string& scenario = ""
 
 std::filesystem::path outputDir(const CommonOptions& o, const sabo::CaseFile& cf) {
     if (!o.outDir.empty()) return o.outDir;
-    std::string name = cf.string("case.name");
+    std::string name = sabo::readCaseInfo(cf).name;
     if (name.empty()) name = std::filesystem::absolute(cf.file()).parent_path().filename().string();
     return std::filesystem::path("runs") / name;
 }
@@ -115,7 +117,7 @@ int main(int argc, char** argv) {
         if (*buildTerrain) {
             if (terrain.threads > 0) omp_set_num_threads(terrain.threads);
             const auto cf = loadCase(terrain);
-            if (!cf.hasTable("terrain") && cf.count("rigid") > 0) {  // a generic case: its walls only
+            if (!sabo::isTerrainCase(cf) && sabo::rigidParameters().count(cf) > 0) {  // a generic case: its walls only
                 sabo::buildRigidMeshes(cf, outputDir(terrain, cf));
             } else {
                 cf.requireTable("terrain", "`pipeline build-terrain` needs [terrain] with points and zones");

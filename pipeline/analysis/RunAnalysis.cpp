@@ -31,20 +31,6 @@ void appendDeposit(DepositParticles& d, const Frame& f, double bulkFactor, doubl
         }
 }
 
-const Zone& polygonZone(const ZoneSet& zones, const std::string& name, const std::string& what) {
-    const Zone* z = zones.find(name);
-    if (!z) {
-        std::vector<std::string> have;
-        for (const auto& x : zones.zones) have.push_back(x.name);
-        throw InputError(fmt::format("{}: {} '{}' is not in the terrain's zones (zones there: {})", zones.source,
-                                     what, name, fmt::join(have, ", ")));
-    }
-    if (z->kind != GeometryKind::Polygon)
-        throw InputError(fmt::format("{}: {} '{}' is a {}, expected a polygon", zones.source, what, name,
-                                     toString(z->kind)));
-    return *z;
-}
-
 bool insideAny(const std::vector<const Zone*>& zones, Vec2 p) {
     for (const Zone* z : zones)
         if (insidePolygon(z->rings, p)) return true;
@@ -133,6 +119,20 @@ double movedGrains(const Frame& seeded, const Frame& end, const std::map<std::in
 
 }  // namespace
 
+const Zone& polygonZone(const ZoneSet& zones, const std::string& name, const std::string& what) {
+    const Zone* z = zones.find(name);
+    if (!z) {
+        std::vector<std::string> have;
+        for (const auto& x : zones.zones) have.push_back(x.name);
+        throw InputError(fmt::format("{}: {} '{}' is not in the terrain's zones (zones there: {})", zones.source,
+                                     what, name, fmt::join(have, ", ")));
+    }
+    if (z->kind != GeometryKind::Polygon)
+        throw InputError(fmt::format("{}: {} '{}' is a {}, expected a polygon", zones.source, what, name,
+                                     toString(z->kind)));
+    return *z;
+}
+
 RunAnalysis analyseRun(const TerrainData& terrain, const SimulateRun& run, const AnalysisSettings& s,
                        const std::vector<FieldDeposit>& fieldDeposits, std::optional<double> observedEntrained) {
     const Heightfield& dem = terrain.dem;
@@ -142,7 +142,6 @@ RunAnalysis analyseRun(const TerrainData& terrain, const SimulateRun& run, const
     a.grainsSimulated = run.grainsSimulated();
     std::vector<const Zone*> zones;
     for (const auto& n : s.zones) zones.push_back(&polygonZone(terrain.zones, n, "analysis zone"));
-    for (const auto& f : fieldDeposits) polygonZone(terrain.zones, f.zone, "analyse.field.deposit_zones:");
     const std::vector<const Zone*> sediments = terrain.zones.withRole(ZoneRole::Sediment);
     const double bulk = 1.0 / (1.0 - s.bedPorosity);
 

@@ -19,7 +19,7 @@ namespace sabo::analysis {
 struct AnalysisSettings {
     double restSpeed = 0.1;         // m/s: slower material at the end counts as deposited
     std::vector<std::string> zones; // analysis zones to integrate over (polygons of the zone set)
-    std::string dam;                // structure marking "at the dam" ("" = none)
+    std::string dam = "check_dam";  // structure marking "at the dam" ("" = none)
     double damReach = 20;           // m along the thalweg
     double monitorRadius = 3;       // m, plan radius of the bed and flow surfaces at a monitor
     double stableTolerance = 0.05;  // m: erosion within this of its final value is stable
@@ -127,8 +127,13 @@ struct FieldDeposit {
     double volume;  // m3
 };
 
+// The polygon zone `name`; throws InputError "<zones file>: <what> '<name>' is not in the
+// terrain's zones (...)" (or is not a polygon).
+const Zone& polygonZone(const ZoneSet& zones, const std::string& name, const std::string& what);
+
 // Throws InputError when a zone named in the settings is not in the zone set or is not a
 // polygon, or when the run's snapshots do not match the DEM (no particle on the terrain).
+// The field deposits' zones are checked when they are read (readObservations).
 RunAnalysis analyseRun(const TerrainData& terrain, const SimulateRun& run, const AnalysisSettings& s,
                        const std::vector<FieldDeposit>& fieldDeposits, std::optional<double> observedEntrained);
 

@@ -38,8 +38,8 @@ SnapshotHistories::SnapshotHistories(const TerrainData& t, const AnalysisSetting
     if (!s.dam.empty()) {
         const Zone* dam = t.zones.find(s.dam);
         if (!dam || dam->role != ZoneRole::Structure)
-            throw InputError(fmt::format("{}: analyse.dam = '{}': no structure of that name in the terrain's zones",
-                                         t.zones.source, s.dam));
+            throw InputError(fmt::format("{}: the dam '{}' is no structure of the terrain's zones", t.zones.source,
+                                         s.dam));  // the case's value is checked when it is read
         if (thalweg_) damChainage_ = thalweg_->project(centreOf(*dam)).chainage;
     }
     for (const Zone* z : t.zones.withRole(ZoneRole::Monitor)) {

@@ -273,6 +273,31 @@ TEST_CASE("simulate: stop_at_rest ends a run at rest early, never a flowing one"
     CHECK(moving["end_time_s"].get<double>() >= 0.04);
 }
 
+TEST_CASE("simulate: --resume of a checkpoint written for other physics names the keys that differ", "[simulate]") {
+    test::ScratchDir dir("sim-resume-other");
+    const std::vector<std::string> column = {"--set", "simulate.particle_spacing=0.05", "--set", "simulate.end_time=0.05"};
+    auto with = [&](std::vector<std::string> a) {
+        a.insert(a.begin(), column.begin(), column.end());
+        return a;
+    };
+    const Run stop = simulate(caseFile("hydrostatic2d"), dir / "out", with({"--stop-at", "0.02"}));
+    INFO(stop.log);
+    REQUIRE(stop.exitCode == 130);
+    const Run other = simulate(caseFile("hydrostatic2d"), dir / "out",
+                               with({"--set", "material[0].gamma=6", "--set", "simulate.cfl=0.2", "--resume"}));
+    INFO(other.log);
+    CHECK(other.exitCode == 2);
+    CHECK_THAT(other.log, Catch::Contains("written for different physics") &&
+                              Catch::Contains("material[0].gamma: 7 in the checkpoint, 6 now") &&
+                              Catch::Contains("simulate.cfl: 0.25 in the checkpoint, 0.2 now") &&
+                              Catch::Contains("only simulate.end_time"));
+    // Run control may change: a later end time continues the same run.
+    const Run longer = simulate(caseFile("hydrostatic2d"), dir / "out",
+                                with({"--set", "simulate.end_time=0.06", "--set", "simulate.threads=2", "--resume"}));
+    INFO(longer.log);
+    CHECK(longer.exitCode == 0);
+}
+
 TEST_CASE("simulate: a build-terrain mesh group as a rigid part", "[simulate]") {
     test::ScratchDir dir("sim-mesh");
     // A ramp at the far end of the obstacle tank (normal up and towards -x) and a

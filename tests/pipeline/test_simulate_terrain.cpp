@@ -36,12 +36,11 @@ namespace {
 const char* kSimulate = R"(
 [simulate]
 dimension = 3
+particle_spacing = 2.0
 end_time = 2.0
 output_interval = 0.5
 probe_interval = 0.1
 threads = 1
-[seeding]
-particle_spacing = 2.0
 [[material]]
 name = "slurry"
 model = "meph"
@@ -274,8 +273,9 @@ TEST_CASE("simulate runs the slurry of a terrain case over build-terrain's walls
                Catch::Contains("scenario[1].remove_structures") && Catch::Contains("'chek_dam'") &&
                    Catch::Contains("check_dam"));
     CHECK(!fs::exists(out / "simulate-typo"));
-    CHECK_THAT(bad(sim + " --set simulate.particle_spacing=2", "l0.log"),
-               Catch::Contains("simulate.particle_spacing") && Catch::Contains("seeding.particle_spacing"));
+    // One key for the spacing: the slurry is seeded at simulate.particle_spacing.
+    CHECK_THAT(bad(sim + " --set seeding.particle_spacing=2", "l0.log"),
+               Catch::Contains("unknown key 'seeding.particle_spacing'"));
     CHECK_THAT(bad(sim + " --set simulate.dimension=2", "dim.log"), Catch::Contains("simulate.dimension"));
 }
 

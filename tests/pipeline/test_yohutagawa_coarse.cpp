@@ -102,7 +102,7 @@ TEST_CASE("Yohutagawa, coarse, end to end: mass kept, nothing below the terrain,
     }
     // The front reaches the dam (chainage ~750 m) at ~61 s at this resolution.
     constexpr double L0 = 2.0, endTime = 66.0;
-    const std::vector<std::string> coarse = {"--set", "seeding.particle_spacing=2", "--set", "seeding.grain_spacing=3",
+    const std::vector<std::string> coarse = {"--set", "simulate.particle_spacing=2", "--set", "seeding.grain_spacing=3",
                                              "--set", "simulate.end_time=66", "--set", "simulate.output_interval=6",
                                              "--set", "simulate.probe_interval=1", "--set", "simulate.checkpoint_interval=66"};
     std::vector<std::string> args = {"simulate", "--case", caseFile.string(), "--out", out.string(), "--threads", "2"};
