@@ -5,20 +5,17 @@
 #include <fmt/format.h>
 #include <omp.h>
 
+#include "solver/core/Validate.hpp"
 #include "solver/coupling/DragLaw.hpp"
 #include "core/Error.hpp"
 
 namespace sabo::solver {
 
 void CouplingParams::validate(const std::string& where) const {
-    auto check = [&](bool ok, const char* key, double value, const char* expected) {
-        if (!ok) throw InputError(fmt::format("{}: {} must be {} (got {})", where, key, expected, value));
-    };
-    check(smoothing_length >= 0.0 && std::isfinite(smoothing_length), "smoothing_length", smoothing_length,
-          ">= 0 m (0: 1.5 x the largest grain diameter)");
-    check(forces.sphericity > 0.0 && forces.sphericity <= 1.0, "sphericity", forces.sphericity, "in (0, 1]");
-    check(sampling.porosity_min > 0.0 && sampling.porosity_min < 1.0, "porosity_min", sampling.porosity_min,
-          "in (0, 1)");
+    // smoothing_length 0: 1.5 x the largest grain diameter.
+    SABO_EXPECT(where, smoothing_length >= 0.0 && std::isfinite(smoothing_length), smoothing_length);
+    SABO_EXPECT(where, forces.sphericity > 0.0 && forces.sphericity <= 1.0, forces.sphericity);
+    SABO_EXPECT(where, sampling.porosity_min > 0.0 && sampling.porosity_min < 1.0, sampling.porosity_min);
 }
 
 CoupledSolver::CoupledSolver(Solver sph, dem::DemStepper dem, CouplingParams params)
@@ -41,7 +38,7 @@ namespace {
 void checkSetup(const Solver& sph, const dem::DemStepper& dem) {
     if (dem.grains().size() == 0) return;
     if (sph.config().dim != 3)
-        throw InputError(fmt::format("coupling: grains need a 3D run (simulate.dimension = 3; got {}): a grain is a "
+        throw InputError(fmt::format("coupling: grains need a 3D run (SolverConfig dim 3; got {}): a grain is a "
                                      "sphere, and its volume cannot enter a plane-flow porosity",
                                      sph.config().dim));
     if (dem.partNames() != sph.partNames())

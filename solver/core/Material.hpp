@@ -33,8 +33,8 @@ struct MaterialParams {
 
     double bulkModulus() const { return rho0 * c0 * c0 / gamma; }  // k0, Pa
 
-    // Throws sabo::InputError naming `where` (e.g. "case.toml: material 'slurry'"), the
-    // parameter, its value and the valid range.
+    // The invariants above (Validate.hpp): throws sabo::InputError "<where>: expected
+    // <condition> (got <value>)"; `where` "" names the material.
     void validate(const std::string& where) const;
 };
 

@@ -1,6 +1,7 @@
 #pragma once
 // Run-wide numerical parameters of the SPH solver. SI units; every field documents its
-// default and valid range, and validate() enforces them (the case file maps onto this).
+// default and valid range, and validate() asserts them (the case file's [simulate] keys
+// fill this struct: pipeline/SimulateParameters.cpp declares them).
 #include <limits>
 #include <string>
 
@@ -51,7 +52,7 @@ struct SolverConfig {
     int reorder_interval = 25;      // steps between cell-order sorts of the particle arrays, >= 1
 
     double smoothingLength() const { return h_over_L0 * particle_spacing; }
-    // Throws sabo::InputError "<where>: <key> must be ... (got ...)".
+    // Throws sabo::InputError "<where>: expected <condition> (got <value>)" (Validate.hpp).
     void validate(const std::string& where = "solver") const;
 };
 

@@ -2,7 +2,8 @@
 // Grain materials and the run-wide DEM contact controls (PHYSICS.md sections 3 and 5).
 // As in LS-DYNA, the elastic constants belong to the grain material while the contact
 // scalings (NORMK, SHEARK, NDAMP, TDAMP, FRICS, FRICR of *CONTROL_DISCRETE_ELEMENT) are
-// global. SI units; each field states its default and valid range, validate() enforces them.
+// global. SI units; each field states its default and valid range, validate() asserts them
+// (Validate.hpp: "<where>: expected <condition> (got <value>)").
 #include <string>
 
 #include "solver/core/Vec3.hpp"
@@ -17,7 +18,7 @@ struct GrainMaterial {
 
     // K = E / (3 (1 - 2 nu)), Pa: the modulus LS-DYNA scales NORMK with.
     double bulkModulus() const { return youngs_modulus / (3.0 * (1.0 - 2.0 * poisson)); }
-    // Throws sabo::InputError "<where>: <key> must be ... (got ...)".
+    // Throws sabo::InputError "<where>: expected <condition> (got <value>)".
     void validate(const std::string& where) const;
 };
 

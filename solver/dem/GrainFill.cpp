@@ -8,12 +8,11 @@
 namespace sabo::solver::dem {
 
 std::size_t fillLattice(Grains& grains, const LatticeBlock& b, const std::string& where) {
-    using namespace detail;
-    requireGreater(where, "radius_min", b.radiusMin, 0.0, "> 0 m");
-    requireAtLeast(where, "radius_max", b.radiusMax, b.radiusMin, ">= radius_min");
-    requireGreater(where, "density", b.density, 0.0, "> 0 kg/m^3");
-    requireAtLeast(where, "jitter", b.jitter, 0.0, ">= 0 m");
-    requireGreater(where, "spacing", b.spacing, 2.0 * (b.radiusMax + b.jitter), "> 2 (radius_max + jitter)");
+    SABO_EXPECT(where, b.radiusMin > 0.0, b.radiusMin);
+    SABO_EXPECT(where, b.radiusMax >= b.radiusMin, b.radiusMax);
+    SABO_EXPECT(where, b.density > 0.0, b.density);
+    SABO_EXPECT(where, b.jitter >= 0.0, b.jitter);
+    SABO_EXPECT(where, b.spacing > 2.0 * (b.radiusMax + b.jitter), b.spacing);
     std::mt19937_64 rng(b.seed);
     std::uniform_real_distribution<double> unit(0.0, 1.0);
     const Vec3 ext = b.hi - b.lo;

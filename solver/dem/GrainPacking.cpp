@@ -5,30 +5,27 @@
 #include <fmt/format.h>
 #include <numeric>
 
+#include "solver/core/Validate.hpp"
 #include "solver/neighbors/CellGrid.hpp"
 #include "core/Error.hpp"
 
 namespace sabo::solver::dem {
 
 void SizeDistribution::validate(const std::string& where) const {
-    if (radii.empty()) {
-        if (!(radiusMin > 0.0) || !(radiusMax >= radiusMin))
-            throw InputError(fmt::format("{}: radius_min, radius_max must satisfy 0 < radius_min <= radius_max (got {}, {})",
-                                         where, radiusMin, radiusMax));
+    if (radii.empty()) {  // uniform in [radiusMin, radiusMax]
+        SABO_EXPECT(where, radiusMin > 0.0, radiusMin);
+        SABO_EXPECT(where, radiusMax >= radiusMin, radiusMax);
         return;
     }
-    if (radii.size() > 1 && fractions.size() != radii.size())
-        throw InputError(fmt::format("{}: fractions must list one volume fraction per radius ({} radii, got {})",
-                                     where, radii.size(), fractions.size()));
-    for (double r : radii)
-        if (!(r > 0.0)) throw InputError(fmt::format("{}: radii must be > 0 m (got {})", where, r));
+    SABO_EXPECT(where, radii.size() == 1 || fractions.size() == radii.size(), double(fractions.size()));
+    for (double r : radii) SABO_EXPECT(where, r > 0.0, r);
     if (radii.size() > 1) {
         double sum = 0.0;
         for (double f : fractions) {
-            if (!(f >= 0.0)) throw InputError(fmt::format("{}: fractions must be >= 0 (got {})", where, f));
+            SABO_EXPECT(where, f >= 0.0, f);
             sum += f;
         }
-        if (std::abs(sum - 1.0) > 1e-6) throw InputError(fmt::format("{}: fractions must sum to 1 (got {})", where, sum));
+        SABO_EXPECT(where, std::abs(sum - 1.0) <= 1e-6, sum);
     }
 }
 
@@ -149,8 +146,7 @@ std::size_t fillRandom(Grains& G, const PackedBlock& b, const std::string& where
 
 std::size_t fillPacked(Grains& grains, const PackedBlock& b, const std::string& where) {
     b.sizes.validate(where);
-    if (!(b.porosity > 0.0 && b.porosity < 1.0))
-        throw InputError(fmt::format("{}: porosity must be in (0, 1) (got {})", where, b.porosity));
+    SABO_EXPECT(where, b.porosity > 0.0 && b.porosity < 1.0, b.porosity);
     std::mt19937_64 rng(b.seed);
     // Ids continue the running index (Grains::add), so blocks appended later keep them unique.
     return b.packing == Packing::Lattice ? fillLatticeAt(grains, b, where, rng) : fillRandom(grains, b, where, rng);

@@ -34,14 +34,14 @@ TEST_CASE("Murnaghan EOS: zero at rho0, bulk modulus, sound speed, cut-off, inve
         CHECK(murnaghan::pressure(murnaghan::density(p, m), m) == Approx(p).margin(1e-6));
 }
 
-TEST_CASE("material validation names the material, key, value and range", "[eos]") {
+TEST_CASE("material validation names the material, the condition and the value", "[eos]") {
     MaterialParams m;
     m.name = "slurry";
     try {
         m.validate("");
         FAIL("c0 = 0 accepted");
     } catch (const sabo::InputError& e) {
-        CHECK(std::string(e.what()) == "material 'slurry': c0 must be > 0 m/s (use >= 10 x the expected maximum speed) (got 0)");
+        CHECK(std::string(e.what()) == "material 'slurry': expected c0 > 0.0 (got 0)");
     }
     m.c0 = 20;
     m.model = MaterialModel::ElasticPlasticHydro;

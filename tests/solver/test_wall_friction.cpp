@@ -163,8 +163,8 @@ TEST_CASE("Velocity-weakening wall friction rejects mu_w above mu and a non-posi
     c.contact = coulomb(0.2);
     c.contact.friction_weakened = 0.3;
     CHECK_THROWS_WITH(c.validate("case.toml: simulate"),
-                      Catch::Contains("contact.friction_weakened") && Catch::Contains("at most contact.friction") &&
-                          Catch::Contains("0.3"));
+                      Catch::Contains("contact.friction_weakened") &&
+                          Catch::Contains("contact.friction_weakened <= contact.friction") && Catch::Contains("0.3"));
     c.contact.friction_weakened = 0.1;
     c.contact.friction_weakening_speed = 0.0;
     CHECK_THROWS_WITH(c.validate("case.toml: simulate"), Catch::Contains("contact.friction_weakening_speed"));
