@@ -3,4 +3,4 @@ include(SaboModule)
 # thalweg, the flow front, erosion and flow depth at a monitor, the deposit on the DEM's
 # cells; and the names of the files and probes.csv columns simulate writes for analyse
 # (RunFiles.hpp). Namespace sabo::analysis, as before the split.
-sabo_module(NAME measures DEPS sabo::terrain)
+sabo_module(NAME measures DEPS sabo::case sabo::terrain)

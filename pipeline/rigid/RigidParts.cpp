@@ -2,7 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
-#include <set>
+#include <limits>
 
 #include <fmt/format.h>
 
@@ -14,38 +14,116 @@ using solver::Vec3;
 
 namespace case_values {
 
-Vec3 vec(const CaseFile& cf, const std::string& key) {
-    const auto v = cf.numbers(key);
-    return {v[0], v[1], v[2]};
-}
-
 std::string text(const Vec3& v) { return fmt::format("[{}, {}, {}]", v.x(), v.y(), v.z()); }
 
 }  // namespace case_values
 
-using case_values::text;
-using case_values::vec;
+namespace {
+const double inf = std::numeric_limits<double>::infinity();
+const char* requiredBySimulate = "(required by simulate)";
+}  // namespace
 
-std::vector<RigidPart> readRigidParts(const CaseFile& cf, int dim, double L0) {
+const ParamGroup<solver::SolverConfig>& geometryParameters() {
+    static const auto g = declare<solver::SolverConfig>("simulate", [](ParamGroup<solver::SolverConfig>& g) {
+        using S = solver::SolverConfig;
+        g.integer("dimension", &S::dim,
+                  {.min = 2, .max = 3,
+                   .doc = "2: plane flow in the x-z plane (y is out of plane, masses and forces per metre of depth); "
+                          "3: full 3D."});
+        g.number("particle_spacing", &S::particle_spacing,
+                 {.unit = "m", .defaultText = requiredBySimulate, .min = 0, .max = inf, .minExclusive = true,
+                  .needed = "the initial particle spacing L0, m",
+                  .doc = "Initial particle spacing L0: of the fluid blocks, and of the slurry a terrain case seeds in "
+                         "its source zone (0.8 m gives the Yohutagawa study's ~11,300 particles for 5,800 m3)."});
+    });
+    return g;
+}
+
+const ParamGroup<RigidSpec, solver::SolverConfig>& rigidParameters() {
+    static const auto g = declare<RigidSpec, solver::SolverConfig>("rigid[]", [](ParamGroup<RigidSpec, solver::SolverConfig>& g) {
+        using S = RigidSpec;
+        const Key name = g.text(
+            "name", &S::name,
+            {.required = true,
+             .doc = "Part name in probes.csv (open tanks: `NAME.floor`, `NAME.x-`, `NAME.x+`, `NAME.y-`, `NAME.y+`)."});
+        g.choice("type", &S::type, {"open_tank", "box", "cylinder", "drum", "mesh"},
+                 {.required = true,
+                  .doc = "open_tank: box walls open at the top, fluid inside; box: closed block, fluid outside; "
+                         "cylinder: closed cylinder, fluid outside; drum: closed cylinder, fluid and grains inside "
+                         "(blocks are clipped to its inside, L0/2 and a grain radius clear of its wall); mesh: a "
+                         "physical group of a .msh file."});
+        const Key lo = g.vector3("min", &S::min,
+                                 {.unit = "m", .defaultText = "(open_tank, box: required)",
+                                  .doc = "Lower corner of an open_tank or box (2D: y ignored)."});
+        const Key hi = g.vector3("max", &S::max,
+                                 {.unit = "m", .defaultText = "(open_tank, box: required)",
+                                  .doc = "Upper corner of an open_tank or box."});
+        const Key center = g.vector3("center", &S::center,
+                                     {.unit = "m", .defaultText = "(cylinder: required)",
+                                      .doc = "Centre of a cylinder's base (its lowest point along the axis)."});
+        const Key radius = g.number("radius", &S::radius,
+                                    {.unit = "m", .defaultText = "(cylinder: required)", .min = 0, .max = inf,
+                                     .minExclusive = true, .doc = "Cylinder radius."});
+        const Key height = g.number("height", &S::height,
+                                    {.unit = "m", .defaultText = "(cylinder: required)", .min = 0, .max = inf,
+                                     .minExclusive = true, .doc = "Cylinder length along its axis."});
+        const Key spin = g.vector3(
+            "angular_velocity", &S::angularVelocity,
+            {.unit = "rad/s",
+             .doc = "cylinder, drum: spin about the part's own axis (a vector along it; e.g. 102 rpm = 10.68 rad/s). "
+                    "The surface keeps its shape as it turns, so only the contacts see the wall velocity omega x r "
+                    "(VALIDATION.md V6)."});
+        const Key axis = g.choice("axis", &S::axis, {"x", "y", "z"}, {.doc = "Cylinder axis (2D runs: y)."});
+        const Key file = g.path("file", &S::file,
+                                {.defaultText = "(mesh: required)",
+                                 .doc = "MSH file written by build-terrain (e.g. ../runs/x/mesh/terrain.msh)."});
+        const Key group = g.text("group", &S::group,
+                                 {.defaultText = "(mesh: required)", .doc = "Physical group (part) of the mesh file to use."});
+        g.unique(name, "a rigid part of that name exists already");
+
+        g.rule([=](const Check& c, S& r, const solver::SolverConfig& config) {
+            const std::string why = fmt::format("type = \"{}\" needs it", r.type);
+            const bool cylinder = r.type == "cylinder" || r.type == "drum";
+            if (r.type == "open_tank" || r.type == "box") {
+                c.require(lo, why);
+                c.require(hi, why);
+                for (int k = 0; k < 3; ++k)
+                    if (!(r.max[k] > r.min[k]) && !(config.dim == 2 && k == 1))  // 2D walls span the plane y = 0
+                        c.fail(hi, fmt::format("must exceed {} in {}", c.name(lo), "xyz"[k]));
+            } else if (cylinder) {
+                for (const Key& k : {center, radius, height}) c.require(k, why);
+                if (config.dim == 2 && r.axis != "y") c.fail(axis, "a 2D (x-z plane) run needs axis = \"y\"");
+                const Vec3& omega = r.angularVelocity;
+                const Vec3 along = Vec3::Unit(r.axis == "x" ? 0 : r.axis == "y" ? 1 : 2);
+                if (omega.squaredNorm() > 0.0 && std::abs(omega.dot(along)) < omega.norm() * (1 - 1e-12))
+                    c.fail(spin, fmt::format("must lie along the part's axis ({}): only a spin about its own axis "
+                                             "leaves the surface in place",
+                                             r.axis));
+            } else {  // mesh
+                c.require(file, why);
+                c.require(group, why);
+            }
+            if (!cylinder && r.angularVelocity.squaredNorm() > 0.0)
+                c.fail(spin, fmt::format("only a cylinder or drum can spin (this part is a {})", r.type));
+        });
+    });
+    return g;
+}
+
+std::vector<RigidPart> readRigidParts(const CaseFile& cf, const solver::SolverConfig& c) {
     std::vector<RigidPart> out;
-    std::set<std::string> names;
-    for (std::size_t i = 0; i < cf.count("rigid"); ++i) {
+    const int dim = c.dim;
+    const double L0 = c.particle_spacing;
+    const std::vector<RigidSpec> specs = rigidParameters().readAll(cf, c);
+    for (std::size_t i = 0; i < specs.size(); ++i) {
+        const RigidSpec& spec = specs[i];
         RigidPart r;
-        r.key = fmt::format("rigid[{}]", i);
-        r.name = cf.string(r.key + ".name");
-        r.type = cf.string(r.key + ".type");
-        if (!names.insert(r.name).second)
-            bad(cf, r.key + ".name", '"' + r.name + '"', "a rigid part of that name exists already");
-        const std::string why = fmt::format("type = \"{}\" needs it", r.type);
+        r.key = fmt::format("{}[{}]", rigidParameters().array(), i);
+        r.name = spec.name;
+        r.type = spec.type;
         if (r.type == "open_tank" || r.type == "box") {
-            requireKey(cf, r.key + ".min", why);
-            requireKey(cf, r.key + ".max", why);
-            Vec3 lo = vec(cf, r.key + ".min"), hi = vec(cf, r.key + ".max");
+            Vec3 lo = spec.min, hi = spec.max;
             if (dim == 2) lo.y() = -L0, hi.y() = L0;  // plane walls span the particle plane y = 0
-            for (int k = 0; k < 3; ++k)
-                if (!(hi[k] > lo[k]))
-                    bad(cf, r.key + ".max", text(vec(cf, r.key + ".max")),
-                        fmt::format("must exceed {}.min in {}", r.key, "xyz"[k]));
             if (r.type == "open_tank") {
                 r.surface = solver::openBox(lo, hi, dim, r.name + ".");
                 r.forbidden = [lo, hi, dim](const Vec3& x) {
@@ -60,13 +138,10 @@ std::vector<RigidPart> readRigidParts(const CaseFile& cf, int dim, double L0) {
                 };
             }
         } else if (r.type == "cylinder" || r.type == "drum") {
-            for (const char* k : {".center", ".radius", ".height"}) requireKey(cf, r.key + k, why);
-            const char axis = cf.string(r.key + ".axis")[0];
-            if (dim == 2 && axis != 'y')
-                bad(cf, r.key + ".axis", fmt::format("\"{}\"", axis), "a 2D (x-z plane) run needs axis = \"y\"");
-            Vec3 base = vec(cf, r.key + ".center");
-            const double radius = cf.number(r.key + ".radius");
-            double height = cf.number(r.key + ".height");
+            const char axis = spec.axis[0];
+            Vec3 base = spec.center;
+            const double radius = spec.radius;
+            double height = spec.height;
             if (dim == 2) base.y() = -L0, height = 2 * L0;
             // Facets about L0 long: the polygon then deviates from the circle by < L0/8.
             const int segments = std::max(12, int(std::ceil(2 * 3.141592653589793 * radius / L0)));
@@ -83,34 +158,23 @@ std::vector<RigidPart> readRigidParts(const CaseFile& cf, int dim, double L0) {
                 return drum ? !inside : inside;
             };
             r.clipsBlocks = drum;
-            const Vec3 omega = vec(cf, r.key + ".angular_velocity");
-            if (omega.squaredNorm() > 0.0) {
-                if (std::abs(omega.dot(Vec3::Unit(k))) < omega.norm() * (1 - 1e-12))
-                    bad(cf, r.key + ".angular_velocity", text(omega),
-                        fmt::format("must lie along the part's axis ({}): only a spin about its own axis leaves the "
-                                    "surface in place",
-                                    axis));
+            if (spec.angularVelocity.squaredNorm() > 0.0) {  // along the axis: the declaration checks it
                 r.surface.spinCenter = base;
-                r.surface.spinOmega = omega;
+                r.surface.spinOmega = spec.angularVelocity;
             }
         } else {  // mesh
-            requireKey(cf, r.key + ".file", why);
-            requireKey(cf, r.key + ".group", why);
-            r.surface = meshGroup(cf.path(r.key + ".file"), cf.string(r.key + ".group"), r.name,
-                                  cf.where(r.key + ".file"));
+            r.surface = meshGroup(spec.file, spec.group, r.name,
+                                  cf.where(rigidParameters().key(&RigidSpec::file).at(i)));
         }
-        if (!r.clipsBlocks && r.type != "cylinder" && vec(cf, r.key + ".angular_velocity").squaredNorm() > 0.0)
-            bad(cf, r.key + ".angular_velocity", text(vec(cf, r.key + ".angular_velocity")),
-                fmt::format("only a cylinder or drum can spin (this part is a {})", r.type));
         out.push_back(std::move(r));
     }
     return out;
 }
 
-
 std::vector<RigidPart> readRigidParts(const CaseFile& cf) {
-    requireKey(cf, "simulate.particle_spacing", "the rigid parts' geometry depends on the particle spacing L0, m");
-    return readRigidParts(cf, static_cast<int>(cf.integer("simulate.dimension")), cf.number("simulate.particle_spacing"));
+    solver::SolverConfig c;
+    geometryParameters().read(cf, c);
+    return readRigidParts(cf, c);
 }
 
 }  // namespace sabo

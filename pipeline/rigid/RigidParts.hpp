@@ -5,11 +5,13 @@
 // two stages build the very same triangles. The geometry needs two keys of [simulate] and
 // no other: simulate.dimension (a 2D run's plane walls span the particle plane) and
 // simulate.particle_spacing (that span's width and the cylinders' facet length).
+#include <filesystem>
 #include <functional>
 #include <string>
 #include <vector>
 
-#include "pipeline/case/CaseFile.hpp"
+#include "pipeline/case/ParamGroup.hpp"
+#include "solver/core/SolverConfig.hpp"
 #include "solver/walls/TriangleSurface.hpp"
 
 namespace sabo {
@@ -24,18 +26,36 @@ struct RigidPart {
     bool clipsBlocks = false;  // a drum: fluid and grain blocks keep only what lies inside it
 };
 
-// [[rigid]] for a run of dimension `dim` (2 or 3) and particle spacing `L0` (m). Throws
-// InputError naming the key for a missing or bad value, a missing mesh file or group.
-std::vector<RigidPart> readRigidParts(const CaseFile& cf, int dim, double L0);
+// The two [simulate] keys the rigid geometry needs, simulate.dimension (a 2D run's plane
+// walls span the particle plane) and simulate.particle_spacing (that span's width and the
+// cylinders' facet length), declared here so that build-terrain reads them without the
+// simulate stage; simulate reads them into its SolverConfig with the rest of [simulate].
+const ParamGroup<solver::SolverConfig>& geometryParameters();
 
-// The same with dim and L0 read from simulate.dimension and simulate.particle_spacing
-// (required), the only [simulate] keys read (build-terrain on a generic case).
+// A [[rigid]] part as the case declares it (readRigids makes its surface).
+struct RigidSpec {
+    std::string name, type;
+    solver::Vec3 min = solver::Vec3::Zero(), max = solver::Vec3::Zero();  // open_tank, box
+    solver::Vec3 center = solver::Vec3::Zero();                           // cylinder, drum
+    double radius = 0, height = 0;
+    solver::Vec3 angularVelocity = solver::Vec3::Zero();
+    std::string axis = "z";
+    std::filesystem::path file;  // mesh
+    std::string group;
+};
+
+// [[rigid]]; its rules need the run's dimension (SolverConfig::dim).
+const ParamGroup<RigidSpec, solver::SolverConfig>& rigidParameters();
+
+// [[rigid]] for a run of c.dim (2 or 3) and particle spacing c.particle_spacing (m). Throws
+// InputError naming the key for a missing or bad value, a missing mesh file or group.
+std::vector<RigidPart> readRigidParts(const CaseFile& cf, const solver::SolverConfig& c);
+
+// The same with the two geometry keys read from the case (build-terrain on a generic case).
 std::vector<RigidPart> readRigidParts(const CaseFile& cf);
 
-// Case values as the solver's vectors, for the readers of both stages: a three-number key
-// [x, y, z], and a vector as the case file writes it (for messages).
+// A vector as the case file writes it (for messages).
 namespace case_values {
-solver::Vec3 vec(const CaseFile& cf, const std::string& key);
 std::string text(const solver::Vec3& v);
 }  // namespace case_values
 
