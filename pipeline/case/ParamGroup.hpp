@@ -275,7 +275,7 @@ public:
         return bindOptional<A>(key, ParamType::NumberList, r, i, {}, N,
                                {[](const CaseFile& cf, const std::string& k) {
                                     const auto v = cf.numbers(k);
-                                    A a;
+                                    A a{};
                                     std::copy(v.begin(), v.end(), a.begin());
                                     return a;
                                 },

@@ -44,7 +44,7 @@ std::vector<std::string> scenarioOverrides(const CaseFile& cf, const std::string
 void readTerrainCase(const CaseFile& cf, const SimulationInputs& in, const SeedingOptions& seeding,
                      SimulationCase& sc) {
     const std::string file = cf.file().string();
-    for (const std::string unused : {fluidParameters().array(), rigidParameters().array()})
+    for (const std::string& unused : {fluidParameters().array(), rigidParameters().array()})
         if (cf.count(unused))
             throw InputError(fmt::format("{}: [[{}]]: not used by a terrain case (one with [terrain]): its fluid is "
                                          "seeded from the source zone and its walls are build-terrain's meshes; "

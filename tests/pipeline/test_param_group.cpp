@@ -155,7 +155,7 @@ TEST_CASE("ParamGroup: arrays of tables, one struct per element, unique and shar
                       Catch::Contains("item[1].weight = 2: every item weighs the same (item[0].weight = 1)"));
 }
 
-TEST_CASE("The case schema declares every key once; the particle spacing has one key", "[case][params]") {
+TEST_CASE("The case schema declares every key once, and the particle spacing has one key", "[case][params]") {
     std::set<std::string> seen;
     for (const auto& p : caseParameters()) {
         INFO(p.key);
