@@ -1,6 +1,6 @@
 #pragma once
 // Errors raised for bad user input. The message names what, where and what is
-// expected (ARCHITECTURE.md principle 7), e.g.
+// expected (docs/architecture.md rule 7), e.g.
 //   zones.geojson: feature 'source': volume_m3 must be > 0 (got -5)
 #include <stdexcept>
 #include <string>

@@ -1,5 +1,5 @@
 #pragma once
-// Thin RAII layer over the gmsh C++ API (ARCHITECTURE.md principle 6). gmsh
+// Thin RAII layer over the gmsh C++ API (docs/architecture.md rule 6). gmsh
 // keeps one process-wide state, so:
 //  - GmshSession initialises gmsh on first use and finalises it when the last
 //    session on the stack ends; sessions nest (a stage may hold one while the

@@ -1,5 +1,5 @@
 #pragma once
-// The SPH-DEM coupled run with rigid walls (PHYSICS.md sections 3-5). The SPH Solver's
+// The SPH-DEM coupled run with rigid walls (docs/physics.md sections 3-5). The SPH Solver's
 // criteria choose the time step; each step (leapfrogStep, Step.hpp, lists the stages), once
 // the fluid is at the new positions and has met the walls, the grains
 //   1. advance over the same dt (advanceGrains: DemStepper sub-cycles at <= t_c/20) under

@@ -1,6 +1,6 @@
 #pragma once
 // The SPH solver: particles of any number of materials, rigid triangle walls with
-// penalty contact, kick-drift-kick leapfrog with the adaptive step of PHYSICS.md 7. A step's
+// penalty contact, kick-drift-kick leapfrog with the adaptive step of docs/physics.md 7. A step's
 // stages, in order, are listed in one function, leapfrogStep (Step.hpp).
 //
 //   Solver s(config, {water});
@@ -153,7 +153,7 @@ private:
     void sumFluidKinematics(std::size_t i, Mat3& L, double& drho) const;
     Vec3 sumFluidMomentum(std::size_t i) const;
     // The same over the mirror images, across one plane set, of the neighbours js of i
-    // (PHYSICS.md 5, MirrorWall.hpp); wallVelocity = imageWallVelocity of the set (no-slip
+    // (docs/physics.md 5, MirrorWall.hpp); wallVelocity = imageWallVelocity of the set (no-slip
     // images). Kinematics adds to L and drho. The momentum sum is the walls' share.
     template <int NP>
     void sumImageKinematics(std::size_t i, const mirror_wall::PlaneSet<NP>& planes, const std::uint32_t* js,

@@ -1,7 +1,7 @@
 #pragma once
-// One step of a run, stage by stage: kick-drift-kick leapfrog of the fluid (PHYSICS.md 7)
+// One step of a run, stage by stage: kick-drift-kick leapfrog of the fluid (docs/physics.md 7)
 // and, in a coupled run, the grains' stages between the fluid's wall contact and its
-// closing half kick (PHYSICS.md 3-5; CoupledSolver.hpp says why there). Solver::step runs
+// closing half kick (docs/physics.md 3-5; CoupledSolver.hpp says why there). Solver::step runs
 // it for the fluid alone (Grains = void: the grains' stages are absent), CoupledSolver::step
 // with the grains. Each stage is one function of Solver or CoupledSolver.
 #include <stdexcept>

@@ -4,7 +4,7 @@
 // rasters (GeoTIFF on the DEM grid), zone volumes, mass balance, erosion at the
 // monitors, the Takahashi inversion, the flow head, impact forces, a comparison of every
 // finished scenario in DIR, figures (gnuplot; the deposit map with cairo), report.md and
-// summary.json (CASE-YOHUTAGAWA.md, "What the analysis stage reports"; issue 6).
+// summary.json (docs/yohutagawa.md, "What the analysis stage reports"; issue 6).
 // Outputs are staged in DIR/analyse.partial/ and renamed at the end.
 #include "pipeline/case/CaseFile.hpp"
 

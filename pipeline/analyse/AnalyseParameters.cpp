@@ -1,4 +1,4 @@
-// The case-file parameters of `pipeline analyse` (README's case-file reference is
+// The case-file parameters of `pipeline analyse` (docs/case-file.md is
 // generated from them). Field observations are optional: without them the report
 // simply has no field column.
 #include "pipeline/analyse/AnalyseParameters.hpp"
@@ -41,7 +41,7 @@ const ParamGroup<AnalysisSettings, ZoneSet>& analysisParameters() {
                   .doc = "Cells with less flow depth do not set the speed and pressure maxima (splashes)."});
         const Key rhoW = g.number("takahashi.fluid_density", in(&S::takahashi, &TakahashiParams::fluidDensity),
                                   {.unit = "kg/m3", .min = 0, .max = inf, .minExclusive = true,
-                                   .doc = "rho_w of the Takahashi concentration (PHYSICS.md 8)."});
+                                   .doc = "rho_w of the Takahashi concentration (docs/physics.md 8)."});
         const Key sigma = g.number("takahashi.grain_density", in(&S::takahashi, &TakahashiParams::grainDensity),
                                    {.unit = "kg/m3", .min = 0, .max = inf, .minExclusive = true,
                                     .doc = "sigma, density of the bed grains (must exceed rho_w)."});

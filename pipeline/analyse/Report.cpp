@@ -1,5 +1,5 @@
 // report.md: what an engineer reads after `pipeline analyse`, one section per item of
-// CASE-YOHUTAGAWA.md "What the analysis stage reports", each with its table and figure,
+// docs/yohutagawa.md "What the analysis stage reports", each with its table and figure,
 // and one table setting every figure against the field observations.
 #include "pipeline/analyse/AnalyseOutputs.hpp"
 
@@ -100,7 +100,7 @@ void monitors(std::ostream& o, const RunAnalysis& a, const Observations& obs, co
 void takahashi(std::ostream& o, const RunAnalysis& a, const AnalysisSettings& s) {
     const auto& e = a.entrainment;
     o << "## 4. Takahashi inversion\n\n"
-      << fmt::format("C = ρw tan θ / ((σ − ρw)(tan φ − tan θ)), capped at 0.9 C* (PHYSICS.md 8), with ρw {} kg/m³, "
+      << fmt::format("C = ρw tan θ / ((σ − ρw)(tan φ − tan θ)), capped at 0.9 C* (docs/physics.md 8), with ρw {} kg/m³, "
                      "σ {} kg/m³, φ {}°, C* {}; bed slopes from build-terrain (zones.gpkg).\n\n",
                      s.takahashi.fluidDensity, s.takahashi.grainDensity, s.takahashi.frictionAngleDeg,
                      s.takahashi.packedConcentration)

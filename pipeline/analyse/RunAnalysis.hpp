@@ -1,5 +1,5 @@
 #pragma once
-// Every number `pipeline analyse` reports for one simulate run (CASE-YOHUTAGAWA.md, "What
+// Every number `pipeline analyse` reports for one simulate run (docs/yohutagawa.md, "What
 // the analysis stage reports"; issue 6), computed from the DEM and zones build-terrain
 // wrote and the run's snapshots and probes. Outputs (rasters, figures, report) are
 // written elsewhere (AnalyseOutputs); this is the arithmetic only.

@@ -1,6 +1,6 @@
 #pragma once
 // Takahashi's equilibrium sediment concentration of a debris flow on a bed of slope
-// theta (Takahashi 1978/1991; PHYSICS.md section 8):
+// theta (Takahashi 1978/1991; docs/physics.md section 8):
 //   C = rho_w tan(theta) / ((sigma - rho_w) (tan(phi) - tan(theta))),  capped at 0.9 C*.
 // It inverts deposited volumes into the solid volume a flow must have entrained.
 #include <string>

@@ -1,5 +1,5 @@
 // The case-file parameters of `pipeline build-terrain`: name, member, unit, default,
-// valid range and meaning (README's case-file reference is generated from them).
+// valid range and meaning (docs/case-file.md is generated from them).
 #include "pipeline/build_terrain/BuildTerrain.hpp"
 
 #include "terrain/Crs.hpp"

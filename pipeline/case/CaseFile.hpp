@@ -1,7 +1,7 @@
 #pragma once
 // The case file: TOML validated against declared parameters before any work
 // starts. Every parameter has a key, type, unit, default and valid range
-// (ARCHITECTURE.md principle 5); unknown keys and bad values are errors that
+// (docs/architecture.md rule 5); unknown keys and bad values are errors that
 // name the file, the key and the value. Relative paths are relative to the file.
 // The parameters are declared once, bound to the struct members they fill
 // (ParamGroup.hpp); the stages read them through those declarations.
@@ -96,7 +96,7 @@ private:
 // Throws InputError "<file>: required key '<key>' is missing (<why>)" unless the file sets `key`.
 void requireKey(const CaseFile& cf, const std::string& key, const std::string& why);
 
-// Markdown table of a schema (the README's case-file reference).
+// Markdown table of a schema (the docs/case-file.md).
 std::string schemaMarkdown(const std::vector<ParamSpec>& schema);
 
 }  // namespace sabo

@@ -1,7 +1,7 @@
 #pragma once
 // Stage outputs are written into DIR/<name>.partial/ and renamed to DIR/<name>/
 // only when the whole stage succeeded, so a failed run never leaves a folder
-// that looks complete (ARCHITECTURE.md principle 7).
+// that looks complete (docs/architecture.md rule 7).
 #include <filesystem>
 #include <string>
 #include <vector>

@@ -136,6 +136,10 @@ using Names = std::vector<std::pair<std::string, E>>;
 std::vector<std::string> fingerprintChanges(const std::string& before, const std::string& now);
 
 namespace param {
+// An open end of a range, and the default text of a key the simulate stage requires.
+inline constexpr double inf = std::numeric_limits<double>::infinity();
+inline constexpr const char* requiredBySimulate = "(required by simulate)";
+
 // Value texts: as messages show a value ({}), and exactly ({:.17g}) for fingerprints.
 std::string shown(double v);
 std::string exact(double v);

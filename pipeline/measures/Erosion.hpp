@@ -1,5 +1,5 @@
 #pragma once
-// Erosion and flow depth at a monitoring point (CASE-YOHUTAGAWA.md, analysis item 2):
+// Erosion and flow depth at a monitoring point (docs/yohutagawa.md, analysis item 2):
 // the bed surface is the top of the sediment grains around the monitor; erosion depth
 // is its initial elevation minus its current one; flow depth is the slurry surface
 // (top of the SPH particles around the monitor) above the bed.

@@ -18,10 +18,8 @@ std::string text(const Vec3& v) { return fmt::format("[{}, {}, {}]", v.x(), v.y(
 
 }  // namespace case_values
 
-namespace {
-const double inf = std::numeric_limits<double>::infinity();
-const char* requiredBySimulate = "(required by simulate)";
-}  // namespace
+using param::inf;
+using param::requiredBySimulate;
 
 const ParamGroup<solver::SolverConfig>& geometryParameters() {
     static const auto g = declare<solver::SolverConfig>("simulate", [](ParamGroup<solver::SolverConfig>& g) {
@@ -72,7 +70,7 @@ const ParamGroup<RigidSpec, solver::SolverConfig>& rigidParameters() {
             {.unit = "rad/s",
              .doc = "cylinder, drum: spin about the part's own axis (a vector along it; e.g. 102 rpm = 10.68 rad/s). "
                     "The surface keeps its shape as it turns, so only the contacts see the wall velocity omega x r "
-                    "(VALIDATION.md V6)."});
+                    "(docs/validation.md V6)."});
         const Key axis = g.choice("axis", &S::axis, {"x", "y", "z"}, {.doc = "Cylinder axis (2D runs: y)."});
         const Key file = g.path("file", &S::file,
                                 {.defaultText = "(mesh: required)",

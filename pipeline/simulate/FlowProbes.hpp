@@ -4,7 +4,7 @@
 // above the bed and (grains simulated) the erosion depth of the bed; and the number of
 // sediment grains that have left their sediment zones. Front velocity is d(chainage)/dt of
 // the series (analyse). Monitor quantities use analyse's definitions
-// (measures/Erosion.hpp, CASE-YOHUTAGAWA.md analysis item 2) and its plan radius
+// (measures/Erosion.hpp, docs/yohutagawa.md analysis item 2) and its plan radius
 // (analyse.monitor_radius), so the probe columns and analyse's snapshot histories agree.
 #include "pipeline/simulate/SimulateSetup.hpp"
 #include "pipeline/measures/Thalweg.hpp"

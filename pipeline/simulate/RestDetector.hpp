@@ -1,6 +1,6 @@
 #pragma once
 // When the flow has come to rest (simulate.stop_at_rest): the Yohutagawa study simulated
-// "about 550 s until it came to rest" (CASE-YOHUTAGAWA.md), so a terrain run may end there
+// "about 550 s until it came to rest" (docs/yohutagawa.md), so a terrain run may end there
 // instead of stepping a deposit that no longer moves. The rule, checked at every probe
 // row: less than `massFraction` of the mass (slurry and grains) moves faster than `speed`,
 // continuously for `duration`. A mass fraction rather than the fastest particle, because a

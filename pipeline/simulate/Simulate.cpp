@@ -192,7 +192,7 @@ int simulate(const CaseFile& cf, const SimulateOptions& o) {
     std::unique_ptr<io::ProbeFile> probes;
     // Terrain runs: front chainage, fastest particle, slurry depth at the monitors.
     std::optional<FlowProbes> flow;
-    // Weak compressibility (PHYSICS.md 2): c0 >= 10 v_max was checked against the
+    // Weak compressibility (docs/physics.md 2): c0 >= 10 v_max was checked against the
     // velocity scale before the run; the run checks it against the speeds it reaches.
     double c0Min = std::numeric_limits<double>::infinity(), maxSpeed = 0.0, maxSpeedAt = 0.0;
     for (const auto& m : sc.materials) c0Min = std::min(c0Min, m.c0);

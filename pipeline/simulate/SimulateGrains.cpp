@@ -32,7 +32,7 @@ const ParamGroup<GrainMaterialSpec>& grainMaterialParameters() {
             "youngs_modulus", in(&S::material, &M::youngs_modulus),
             {.unit = "Pa", .min = 0, .max = inf, .minExclusive = true,
              .doc = "Young's modulus E; with poisson it gives the bulk modulus K = E / (3 (1 - 2 nu)) that NORMK "
-                    "scales (PHYSICS.md 3)."});
+                    "scales (docs/physics.md 3)."});
         g.number("poisson", in(&S::material, &M::poisson),
                  {.min = 0, .max = 0.4999, .doc = "Poisson's ratio nu, [0, 0.5)."});
         const Key bulk = g.number(
@@ -77,7 +77,7 @@ const ParamGroup<GrainMaterialSpec>& grainMaterialParameters() {
                      {.unit = "N/m", .defaultText = "penalty rule", .min = 0, .max = inf, .minExclusive = true,
                       .doc = std::string("Direct grain-wall stiffness K_c; unset: max(alpha K A / l_max, SOFSCL m / "
                                          "dt_c^2, dt_c the DEM sub-step, following it down slowly) with the "
-                                         "[simulate.contact] penalty_alpha and sofscl (PHYSICS.md 5).") + runWide}),
+                                         "[simulate.contact] penalty_alpha and sofscl (docs/physics.md 5).") + runWide}),
         };
         g.unique(name, "a grain material of that name exists already");
         for (const Key& k : controls)
@@ -195,7 +195,7 @@ const ParamGroup<solver::CouplingParams>& couplingParameters() {
         using PG = solver::coupling::PressureGradient;
         g.boolean("drag", in(&S::forces, &F::drag),
                   {.doc = "Fluid drag on the grains (Ergun below porosity 0.8, Wen-Yu with Brown-Lawler C_d above; "
-                          "PHYSICS.md 4)."});
+                          "docs/physics.md 4)."});
         g.boolean("buoyancy", in(&S::forces, &F::buoyancy), {.doc = "Buoyancy -V grad p on the grains."});
         g.boolean("reaction", in(&S::forces, &F::reaction),
                   {.doc = "The equal and opposite reaction of drag and buoyancy on the fluid (false: one-way "
@@ -216,7 +216,7 @@ const ParamGroup<solver::CouplingParams>& couplingParameters() {
             gradients.emplace_back(n, *solver::coupling::pressureGradientNamed(n));
         g.choice("pressure_gradient", in(&S::sampling, &P::pressure_gradient), gradients,
                  {.doc = "Pressure gradient at a grain: kernel-weighted linear fit (exact for hydrostatics next to a "
-                         "wall), PHYSICS.md 4's Shepard difference form (misses buoyancy where the kernel is cut: -30 % "
+                         "wall), docs/physics.md 4's Shepard difference form (misses buoyancy where the kernel is cut: -30 % "
                          "on a tank bottom, -67 % on the bed of a layer 3 L0 deep), or the gated fit: the fit where the "
                          "fluid spans the grain's kernel (position covariance's least eigenvalue >= 0.25 x its largest, "
                          "Shepard sum >= 0.5), the Shepard difference elsewhere (thin sheets and fronts of a few "

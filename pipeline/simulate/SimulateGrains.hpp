@@ -1,5 +1,5 @@
 #pragma once
-// The DEM half of a simulate case (PHYSICS.md sections 3-5): [[grain_material]] tables,
+// The DEM half of a simulate case (docs/physics.md sections 3-5): [[grain_material]] tables,
 // [[grains]] blocks and the [coupling] table, read and checked before any work. Errors
 // are sabo::InputError naming the file, key and value.
 #include <string>

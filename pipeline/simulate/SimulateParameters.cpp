@@ -1,5 +1,5 @@
 // The case-file parameters of `pipeline simulate`: name, member, unit, default, valid range
-// and meaning (README's case-file reference is generated from them), and the rules that
+// and meaning (docs/case-file.md is generated from them), and the rules that
 // one key's range cannot express. Defaults of the numerical parameters are the solver's
 // own (solver/core/SolverConfig.hpp, Material.hpp).
 #include "pipeline/simulate/SimulateParameters.hpp"
@@ -22,10 +22,8 @@ namespace sabo {
 
 using solver::Vec3;
 
-namespace {
-const double inf = std::numeric_limits<double>::infinity();
-const char* requiredBySimulate = "(required by simulate)";
-}  // namespace
+using param::inf;
+using param::requiredBySimulate;
 
 const ParamGroup<solver::SolverConfig>& numericsParameters() {
     static const auto g = declare<solver::SolverConfig>("simulate", [](ParamGroup<solver::SolverConfig>& g) {
@@ -41,7 +39,7 @@ const ParamGroup<solver::SolverConfig>& numericsParameters() {
             g.vector3("gravity", &S::gravity, {.unit = "m/s2", .doc = "Gravity vector; 2D runs need its y component 0."});
         g.number("cfl", &S::cfl,
                  {.min = 0, .max = 0.5, .minExclusive = true,
-                  .doc = "Courant number C in dt = C h / (c_max + v_max) (PHYSICS.md 7)."});
+                  .doc = "Courant number C in dt = C h / (c_max + v_max) (docs/physics.md 7)."});
         g.number("dt_max", &S::dt_max,
                  {.unit = "s", .defaultText = "none", .min = 0, .max = inf, .minExclusive = true,
                   .doc = "Upper bound on the time step."});
@@ -62,7 +60,7 @@ const ParamGroup<solver::SolverConfig>& numericsParameters() {
                   {.min = 1, .max = 1e9, .doc = "Steps between cell-order sorts of the particle arrays (speed only)."});
         g.number("contact.penalty_alpha", in(&S::contact, &C::penalty_alpha),
                  {.min = 0, .max = 10,
-                  .doc = "Segment penalty scale (LS-DYNA SLSFAC) of particle-wall contact (PHYSICS.md 5)."});
+                  .doc = "Segment penalty scale (LS-DYNA SLSFAC) of particle-wall contact (docs/physics.md 5)."});
         g.number("contact.sofscl", in(&S::contact, &C::sofscl),
                  {.min = 0, .max = 1, .doc = "Soft-constraint scale: contact stiffness at least SOFSCL m / dt^2."});
         const Key friction = g.number(
@@ -122,7 +120,7 @@ const ParamGroup<SimulationCase, RunContext>& runParameters() {
                   {.runControl = true,
                    .doc = "End the run before end_time once the flow has come to rest: less than rest_mass_fraction "
                           "of its mass (slurry and grains) is faster than rest_speed at every probe row for "
-                          "rest_duration. The Yohutagawa study ran until the flow came to rest (CASE-YOHUTAGAWA.md)."});
+                          "rest_duration. The Yohutagawa study ran until the flow came to rest (docs/yohutagawa.md)."});
         g.number("rest_speed", in(&S::rest, &R::speed),
                  {.unit = "m/s", .min = 0, .max = inf, .minExclusive = true, .runControl = true,
                   .doc = "Material slower than this is at rest (stop_at_rest; the analyse stage's rest_speed has "
@@ -222,7 +220,7 @@ const ParamGroup<solver::MaterialParams>& materialParameters() {
             "model", &S::model, {{"newtonian", M::Null}, {"bingham", M::Null}, {"meph", M::ElasticPlasticHydro}},
             {.doc = "Newtonian fluid (viscosity mu), Bingham-Papanastasiou fluid (mu, tau_y, papanastasiou_m, mu_max) "
                     "or MEPH elastic-plastic-hydro slurry (shear_modulus, yield_stress, hardening_modulus) "
-                    "(PHYSICS.md 2.1, 2.2)."});
+                    "(docs/physics.md 2.1, 2.2)."});
         g.number("rho0", &S::rho0,
                  {.unit = "kg/m3", .min = 0, .max = inf, .minExclusive = true,
                   .doc = "Reference density of the Murnaghan EOS."});

@@ -54,7 +54,7 @@ std::vector<std::string> scenarioOverrides(const CaseFile& cf, const std::string
 void readTerrainCase(const CaseFile& cf, const SimulationInputs& in, const SeedingOptions& seeding, SimulationCase& sc);
 
 // Appends a seeded block at rest, mass rho0 L0^3 each; hydrostatic per lattice column
-// (gravity along -z, PHYSICS.md 2: Murnaghan inverted at p = rho0 g depth below the
+// (gravity along -z, docs/physics.md 2: Murnaghan inverted at p = rho0 g depth below the
 // column's top particle + L0/2) when f.hydrostatic.
 void addSeededFluid(solver::Particles& p, const SeededFluid& f, const solver::MaterialParams& material, double L0,
                     double g);

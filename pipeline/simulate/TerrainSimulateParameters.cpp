@@ -1,5 +1,5 @@
 // Case-file parameters of terrain cases in `pipeline simulate` ([seeding], [[scenario]]),
-// with member, unit, default, range and meaning like every other key (README's reference).
+// with member, unit, default, range and meaning like every other key (docs/case-file.md).
 #include "pipeline/simulate/TerrainSimulate.hpp"
 
 #include <limits>

@@ -1,5 +1,5 @@
 #pragma once
-// Hydrostatic start (PHYSICS.md 2): a particle at depth d below the free surface starts at
+// Hydrostatic start (docs/physics.md 2): a particle at depth d below the free surface starts at
 // the density whose equation-of-state pressure is the hydrostatic one,
 //   p = rho0 |g| d,   rho = rho0 (1 + p / k0)^(1/gamma)   (Murnaghan inverted, Murnaghan.hpp),
 // so a column starts in equilibrium instead of ringing. The one initial density the

@@ -1,5 +1,5 @@
 #pragma once
-// SPH smoothing kernels with support 2h (PHYSICS.md section 2).
+// SPH smoothing kernels with support 2h (docs/physics.md section 2).
 //   Cubic spline (Monaghan & Lattanzio 1985, "M4"):
 //     W = a_d (1 - 1.5R^2 + 0.75R^3) for R < 1, a_d 0.25 (2 - R)^3 for 1 <= R < 2,
 //     a_d = 2/(3h), 10/(7 pi h^2), 1/(pi h^3) in 1, 2, 3 dimensions.

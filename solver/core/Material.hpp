@@ -1,5 +1,5 @@
 #pragma once
-// Material parameters of one SPH phase (PHYSICS.md sections 2, 2.1, 2.2). SI units.
+// Material parameters of one SPH phase (docs/physics.md sections 2, 2.1, 2.2). SI units.
 // Every run may hold any number of materials; particles refer to them by index.
 #include <string>
 
@@ -20,13 +20,13 @@ struct MaterialParams {
     double gamma = 7.0;    // Murnaghan exponent, [1, 15]
     double p_cut = 0.0;    // pressure cut-off (minimum pressure), Pa, <= 0; 0 = no tension
 
-    // Null material (PHYSICS.md 2.2): Bingham-Papanastasiou viscosity.
+    // Null material (docs/physics.md 2.2): Bingham-Papanastasiou viscosity.
     double mu = 1.0e-3;             // dynamic viscosity, Pa s, >= 0
     double tau_y = 0.0;             // Bingham yield stress, Pa, >= 0 (0 = Newtonian)
     double papanastasiou_m = 100.0; // regularisation exponent m, s, > 0
     double mu_max = 1.0e3;          // cap on mu_eff, Pa s, >= mu
 
-    // MEPH (PHYSICS.md 2.1).
+    // MEPH (docs/physics.md 2.1).
     double shear_modulus = 0.0;    // G, Pa, > 0 for MEPH
     double yield_stress = 0.0;     // sigma_y0, Pa, >= 0
     double hardening_modulus = 0.0; // E_h, Pa, >= 0

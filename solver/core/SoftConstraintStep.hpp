@@ -1,6 +1,6 @@
 #pragma once
 // The sub-step dt_c of the grains' soft-constraint wall stiffness K = SOFSCL m / dt_c^2
-// (PHYSICS.md 5; DemStepper). The DEM sub-step follows the SPH step down whenever that is
+// (docs/physics.md 5; DemStepper). The DEM sub-step follows the SPH step down whenever that is
 // shorter than the grains' critical step (on a terrain run it usually is). With dt_c = the
 // sub-step, a sudden cut of the SPH step (a lone splash particle limiting the CFL step)
 // multiplies the wall stiffness of every grain resting on the terrain by the square of the

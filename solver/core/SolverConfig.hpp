@@ -10,7 +10,7 @@
 
 namespace sabo::solver {
 
-// Particle-to-rigid-surface penalty contact (PHYSICS.md section 5).
+// Particle-to-rigid-surface penalty contact (docs/physics.md section 5).
 struct ContactParams {
     double penalty_alpha = 0.1;  // segment penalty scale alpha (LS-DYNA SLSFAC), [0, 10]
     double sofscl = 0.1;         // soft-constraint scale: K >= SOFSCL m / dt^2, [0, 1]
@@ -32,7 +32,7 @@ struct SolverConfig {
     // 3: full 3D. Particle masses in 2D are per metre of depth (kg/m).
     int dim = 3;
     double particle_spacing = 0.0;  // L0, m, > 0 (no default: case-specific)
-    // Smoothing length ratio, (1, 2]. Cases keep PHYSICS.md's (1, 1.5] (the case file checks
+    // Smoothing length ratio, (1, 2]. Cases keep docs/physics.md's (1, 1.5] (the case file checks
     // it; paper debris case 1.05); up to 2 admits the reference code's h = sqrt(3) dp.
     double h_over_L0 = 1.25;
     KernelType kernel = KernelType::CubicSpline;

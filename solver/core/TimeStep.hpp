@@ -1,5 +1,5 @@
 #pragma once
-// Adaptive time step (PHYSICS.md section 7):
+// Adaptive time step (docs/physics.md section 7):
 //   dt = min( C_cfl h / (c_max + |v|_max),  0.25 sqrt(h / |a|_max),
 //             0.125 h^2 / nu_max,  dt_contact,  dt_max )
 // with nu = mu_eff / rho the largest kinematic (effective) viscosity.

@@ -1,11 +1,11 @@
 #pragma once
-// Fluid drag on a grain in a bed of porosity eps (PHYSICS.md section 4):
+// Fluid drag on a grain in a bed of porosity eps (docs/physics.md section 4):
 //   F_d = beta V (u - v) / (1 - eps), V the grain volume, u the fluid and v the grain velocity,
 //   eps < 0.8, Ergun (1952):  beta = 150 (1-eps)^2 mu / (eps (phi d)^2) + 1.75 (1-eps) rho |u-v| / (phi d)
 //   eps >= 0.8, Wen & Yu (1966): beta = 0.75 C_d eps^-2.65 eps (1-eps) rho |u-v| / (phi d),
 //   C_d of Brown & Lawler (2003), J. Environ. Eng. 129, eq. 19, with Re = eps rho |u-v| phi d / mu:
 //   C_d = 24/Re (1 + 0.150 Re^0.681) + 0.407 / (1 + 8710/Re).
-// Sphericity phi enters as the effective diameter phi d (PHYSICS.md 4; the paper studies
+// Sphericity phi enters as the effective diameter phi d (docs/physics.md 4; the paper studies
 // phi = 1, 0.667, 0.333, 0.167). We evaluate beta / (1 - eps) in closed form, so a lone grain
 // (eps = 1) gets the single-sphere drag 1/2 C_d rho (pi d^2/4) |u-v| (u-v) without 0/0.
 #include <cmath>

@@ -1,10 +1,10 @@
 #pragma once
-// The fluid as each DEM grain sees it (PHYSICS.md section 4), from the SPH particles a and
+// The fluid as each DEM grain sees it (docs/physics.md section 4), from the SPH particles a and
 // the other grains l within 2 h_c of grain k:
 //   Shepard sum        S_k = sum_a (m_a/rho_a) W_ka
 //   fluid velocity     u_k = sum_a (m_a/rho_a) v_a W_ka / S_k   (density, viscosity alike)
 //   porosity           eps_k = 1 - sum_l V_l W(x_k - x_l, h_c), clipped to [eps_min, 1]
-//   pressure gradient  PHYSICS.md form: sum_a (m_a/rho_a)(p_a - p~_k) grad_k W_ka, p~_k the
+//   pressure gradient  docs/physics.md form: sum_a (m_a/rho_a)(p_a - p~_k) grad_k W_ka, p~_k the
 //                      Shepard pressure; or (default, our addition) the kernel-weighted
 //                      least-squares linear fit of p around x_k (moving least squares, first
 //                      order), exact for any linear pressure field even where the kernel is cut

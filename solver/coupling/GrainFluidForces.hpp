@@ -1,5 +1,5 @@
 #pragma once
-// SPH-DEM interaction forces (PHYSICS.md section 4), each term switchable:
+// SPH-DEM interaction forces (docs/physics.md section 4), each term switchable:
 //   drag      F_d = beta V_k (u_k - v_k) / (1 - eps_k)              (DragLaw.hpp)
 //   buoyancy  F_b = -V_k (grad p)_k   (a grain at rest in still fluid: rho_f V_k g upwards)
 //   reaction  a_a += -sum_k (F_d + F_b)_k (m_a/rho_a) W_ak / (m_a S_k)   on every SPH particle

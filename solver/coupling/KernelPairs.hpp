@@ -1,7 +1,7 @@
 #pragma once
 // The particles j within a kernel's support 2h of each of a set of points k, found once and
 // kept with the kernel value W_kj and gradient factor (dW/dr)/r of each pair. The SPH-DEM
-// coupling (PHYSICS.md section 4) uses two per step: the SPH particles around each grain
+// coupling (docs/physics.md section 4) uses two per step: the SPH particles around each grain
 // (within 2 h_c: the fluid sampling, FluidAtGrains, and the reaction on the fluid,
 // GrainFluidForces, share it) and the grains around each grain (the porosity sum).
 // Without them the sampling walks the grid for each grain twice (sums, then the pressure

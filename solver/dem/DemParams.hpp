@@ -1,5 +1,5 @@
 #pragma once
-// Grain materials and the run-wide DEM contact controls (PHYSICS.md sections 3 and 5).
+// Grain materials and the run-wide DEM contact controls (docs/physics.md sections 3 and 5).
 // As in LS-DYNA, the elastic constants belong to the grain material while the contact
 // scalings (NORMK, SHEARK, NDAMP, TDAMP, FRICS, FRICR of *CONTROL_DISCRETE_ELEMENT) are
 // global. SI units; each field states its default and valid range, validate() asserts them
@@ -22,7 +22,7 @@ struct GrainMaterial {
     void validate(const std::string& where) const;
 };
 
-// Grain-to-rigid-surface contact (PHYSICS.md section 5, slave = grain).
+// Grain-to-rigid-surface contact (docs/physics.md section 5, slave = grain).
 struct DemWallParams {
     double stiffness = 0.0;         // direct K_c, N/m, >= 0; 0 = penalty rule below (paper lab tests: 1e3)
     double penalty_alpha = 0.1;     // segment penalty alpha K_b A / l_max, [0, 10]

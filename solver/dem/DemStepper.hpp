@@ -1,5 +1,5 @@
 #pragma once
-// Advances DEM grains (PHYSICS.md sections 3 and 5) by a given time, sub-cycling with
+// Advances DEM grains (docs/physics.md sections 3 and 5) by a given time, sub-cycling with
 // kick-drift-kick leapfrog steps of at most step_fraction x the shortest contact duration,
 // so the grains can ride inside one (longer) SPH step:
 //

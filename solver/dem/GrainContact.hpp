@@ -53,7 +53,7 @@ struct ContactResult {
 
 inline ContactResult evaluateContact(const ContactKinematics& c, const ContactCoefficients& k,
                                      const ContactSprings& springs, double dt) {
-    // v_c = v_k - v_l + (R_k w_k + R_l w_l) x n  (PHYSICS.md 3)
+    // v_c = v_k - v_l + (R_k w_k + R_l w_l) x n  (docs/physics.md 3)
     const auto contactVelocity = [&](const PairVelocities& u) {
         return Vec3(u.vRel + (c.rk * u.wk + c.rl * u.wl).cross(c.n));
     };

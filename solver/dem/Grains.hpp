@@ -1,5 +1,5 @@
 #pragma once
-// DEM spheres as structure-of-arrays (PHYSICS.md section 3). Fields, units:
+// DEM spheres as structure-of-arrays (docs/physics.md section 3). Fields, units:
 //   x position m, v velocity m/s, w angular velocity rad/s, f contact force N and
 //   torque contact torque N m of the last force evaluation, fExt external force N held
 //   constant over a DemStepper::advance (drag and buoyancy from the fluid; gravity is

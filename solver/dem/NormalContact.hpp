@@ -1,5 +1,5 @@
 #pragma once
-// Linear spring-dashpot normal contact (Cundall & Strack 1979; PHYSICS.md section 3).
+// Linear spring-dashpot normal contact (Cundall & Strack 1979; docs/physics.md section 3).
 //   F_n on k = -(K_n delta_n + eta_n v_cn) n,  n from k to l, v_cn = v_c . n (> 0 approaching)
 //   K_n, LS-DYNA style (*CONTROL_DISCRETE_ELEMENT): NORMK K_k R_k K_l R_l / (K_k R_k + K_l R_l),
 //        K = bulk modulus; NORMK < 0 gives K_n = |NORMK| N/m directly.

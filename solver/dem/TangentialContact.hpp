@@ -1,7 +1,7 @@
 #pragma once
 // Incremental tangential spring with Coulomb slip (Cundall & Strack 1979; the rotation
 // of the stored spring into the current tangent plane and the slip rescaling follow
-// Luding 2008, "Cohesive, frictional powders", Granular Matter 10; PHYSICS.md section 3).
+// Luding 2008, "Cohesive, frictional powders", Granular Matter 10; docs/physics.md section 3).
 //   xi_t <- xi_t projected on the tangent plane (length kept) + v_ct,drift dt
 //   F_t = -K_s xi_t - eta_s v_ct;  (v_ct,drift: the velocity that moved the grains over dt,
 //   v_ct: the one at the force time; see GrainContact.hpp)  if |F_t| > mu F_n: F_t scaled to mu F_n and

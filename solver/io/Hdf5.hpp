@@ -1,5 +1,5 @@
 #pragma once
-// Thin RAII layer over the HDF5 C API (ARCHITECTURE.md principle 6): the only place in
+// Thin RAII layer over the HDF5 C API (docs/architecture.md rule 6): the only place in
 // the solver that includes hdf5.h. Files, groups, 1D/2D datasets of double, float,
 // int32 and int64, scalar and string attributes. Every failure throws hdf5::Error whose
 // message names the file and the object ("snap.h5:/position: cannot read ...") and

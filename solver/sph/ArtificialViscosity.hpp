@@ -1,6 +1,6 @@
 #pragma once
 // Monaghan artificial viscosity (Monaghan 1992, Annu. Rev. Astron. Astrophys. 30:543;
-// PHYSICS.md section 2). For approaching pairs (v_ij . x_ij < 0):
+// docs/physics.md section 2). For approaching pairs (v_ij . x_ij < 0):
 //   Pi_ij = (-alpha c_ij mu_ij + beta mu_ij^2) / rho_ij,
 //   mu_ij = h v_ij . x_ij / (r_ij^2 + 0.01 h^2),  c_ij, rho_ij arithmetic pair means.
 // Enters the momentum equation as -m_j Pi_ij grad_i W_ij.

@@ -1,6 +1,6 @@
 #pragma once
 // Null material deviatoric stress with Bingham-Papanastasiou viscosity
-// (Papanastasiou 1987, J. Rheol. 31:385; PHYSICS.md section 2.2):
+// (Papanastasiou 1987, J. Rheol. 31:385; docs/physics.md section 2.2):
 //   s = 2 mu_eff D',  mu_eff = mu + tau_y (1 - exp(-m gdot)) / gdot,  gdot = sqrt(2 D':D'),
 //   capped at mu_max; tau_y = 0 gives a Newtonian fluid.
 #include <algorithm>

@@ -1,5 +1,5 @@
 #pragma once
-// Floor on the density of the pair terms (our addition to PHYSICS.md 2; SolverConfig::
+// Floor on the density of the pair terms (our addition to docs/physics.md 2; SolverConfig::
 // density_floor, case key simulate.density_floor). In the volumes m_j/rho_j of the velocity
 // gradient, in sigma/rho^2 of the momentum equation, in the artificial viscosity and in the
 // EOS (pressure, sound speed), every particle counts with

@@ -1,5 +1,5 @@
 #pragma once
-// Elastic-plastic-hydrodynamic slurry (LS-DYNA MAT_010 "MEPH"; PHYSICS.md section 2.1):
+// Elastic-plastic-hydrodynamic slurry (LS-DYNA MAT_010 "MEPH"; docs/physics.md section 2.1):
 // hypo-elastic deviatoric stress with the Jaumann rate and J2 radial return
 // (Wilkins 1964; Simo & Hughes 1998, Computational Inelasticity, box 3.1):
 //   s* = s^n + dt [2 G D' + Omega s^n - s^n Omega]

@@ -1,5 +1,5 @@
 #pragma once
-// Body force: dv_i/dt += g (PHYSICS.md section 2).
+// Body force: dv_i/dt += g (docs/physics.md section 2).
 #include "solver/core/Vec3.hpp"
 
 namespace sabo::solver::gravity {

@@ -1,6 +1,6 @@
 #pragma once
 // SPH momentum equation with the full stress sigma = -p I + s (Libersky & Petschek 1991;
-// PHYSICS.md section 2), pair contribution:
+// docs/physics.md section 2), pair contribution:
 //   dv_i/dt += m_j (sigma_i/rho_i^2 + sigma_j/rho_j^2 - Pi_ij I) . grad_i W_ij
 // Symmetric in i, j, so pair forces cancel: momentum is conserved to round-off.
 #include "solver/core/Vec3.hpp"

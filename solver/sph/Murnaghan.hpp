@@ -1,7 +1,7 @@
 #pragma once
 // Murnaghan equation of state (LS-DYNA EOS_MURNAGHAN; Monaghan 1994, "Tait" form):
 //   p = k0 [(rho/rho0)^gamma - 1],  k0 = rho0 c0^2 / gamma,  clipped below at p_cut;
-//   local sound speed c = c0 (rho/rho0)^((gamma-1)/2)   (PHYSICS.md section 2).
+//   local sound speed c = c0 (rho/rho0)^((gamma-1)/2)   (docs/physics.md section 2).
 #include <algorithm>
 #include <cmath>
 

@@ -1,5 +1,5 @@
 #pragma once
-// SPH velocity gradient (PHYSICS.md section 2), pair contribution:
+// SPH velocity gradient (docs/physics.md section 2), pair contribution:
 //   L_i += (m_j/rho_j) (v_j - v_i) (x) grad_i W_ij,   L_ab = d v_a / d x_b
 // and its split into strain rate D = (L + L^T)/2 and spin Omega = (L - L^T)/2.
 #include "solver/core/Vec3.hpp"

@@ -1,5 +1,5 @@
 #pragma once
-// The rigid walls as the SPH particles meet them (PHYSICS.md 5). Each step, after the
+// The rigid walls as the SPH particles meet them (docs/physics.md 5). Each step, after the
 // neighbour search:
 //   findHits     the nearest wall parts within 2h of every particle, over Verlet-style
 //                candidate lists (CandidateLists.hpp), and the mirror-image plane sets they
@@ -64,7 +64,7 @@ public:
     }
     bool hasImages(std::size_t i) const { return imageCount_[i] > 0; }
     // Velocity of the wall behind the mirror image `mask` of i's neighbours (its first
-    // plane's hit): zero unless a wall spins (TriangleSurface::spinOmega, VALIDATION.md V6).
+    // plane's hit): zero unless a wall spins (TriangleSurface::spinOmega, docs/validation.md V6).
     Vec3 imageWallVelocity(std::size_t i, unsigned mask) const {
         if (!anySpin_) return Vec3::Zero();
         int k = 0;

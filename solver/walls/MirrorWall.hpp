@@ -1,5 +1,5 @@
 #pragma once
-// Mirror particles behind rigid walls (our addition to the penalty contact of PHYSICS.md
+// Mirror particles behind rigid walls (our addition to the penalty contact of docs/physics.md
 // section 5). Without them a particle within 2h of a wall misses the neighbours behind
 // it: the pressure sum pushes it into the wall, the penalty holds only the first layer,
 // and the near-wall pressure is wrong (the hydrostatic column of V1 fails).

@@ -1,5 +1,5 @@
 #pragma once
-// Penalty contact of a particle (slave) on a rigid FEM surface (master), PHYSICS.md
+// Penalty contact of a particle (slave) on a rigid FEM surface (master), docs/physics.md
 // section 5 (LS-DYNA *CONTACT_AUTOMATIC_NODES_TO_SURFACE with SOFT = 1):
 //   gap g = d - r_c;  when g < 0:  F_n = (-K g - eta v_n) n  (never adhesive),
 //   K = max(alpha K_b A / l_max, SOFSCL m / dt^2),  eta = 2 zeta sqrt(m K),

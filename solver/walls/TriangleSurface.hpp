@@ -17,7 +17,7 @@ struct TriangleSurface {
     std::vector<int> part;                      // part index per triangle, into partNames
     std::vector<std::string> partNames;         // e.g. "terrain", "dam"
     // Spin: a surface of revolution turning about its own axis (a rotating drum and its end
-    // discs, VALIDATION.md V6) keeps its shape, so the mesh stays put and only the contacts
+    // discs, docs/validation.md V6) keeps its shape, so the mesh stays put and only the contacts
     // see the wall velocity spinOmega x (x - spinCenter). Zero: a fixed wall. Any other
     // surface given a spin would move without its mesh following.
     Vec3 spinCenter = Vec3::Zero();  // m, a point on the axis

@@ -1,5 +1,5 @@
 #pragma once
-// Coulomb friction of a fluid particle on a rigid wall (PHYSICS.md 5: "friction Coulomb
+// Coulomb friction of a fluid particle on a rigid wall (docs/physics.md 5: "friction Coulomb
 // mu"): |F_t| <= mu N against the tangential slip velocity, N the wall's whole normal push
 // on the particle. With mirror-image walls (MirrorWall.hpp) most of that push is the
 // images' pressure, not the penalty spring, which only acts inside r_c: a coefficient

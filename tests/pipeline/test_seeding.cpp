@@ -137,7 +137,7 @@ TEST_CASE("Yohutagawa: the source and transfer zones seed the study's particle c
     std::cout << "Yohutagawa source: " << f.positions.size() << " SPH particles at 0.8 m, " << f.volume
               << " m3, level " << f.level << " m, mean depth " << f.meanDepth << " m\n";
     CHECK(f.volume == Approx(5800).epsilon(0.01));
-    // CASE-YOHUTAGAWA.md: about 11,300 particles for 5,800 m3 (5800 / 0.8^3 = 11,328).
+    // docs/yohutagawa.md: about 11,300 particles for 5,800 m3 (5800 / 0.8^3 = 11,328).
     CHECK(f.positions.size() == Approx(11300).epsilon(0.01));
 
     const Zone& transfer = *zones.find("transfer");

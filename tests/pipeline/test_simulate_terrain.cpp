@@ -33,7 +33,7 @@ namespace fs = std::filesystem;
 namespace {
 
 // The slurry of the study but with a yield stress the synthetic valley's ~2 m deep
-// source can exceed (the published 40 kPa would need ~10 m: CASE-YOHUTAGAWA.md).
+// source can exceed (the published 40 kPa would need ~10 m: docs/yohutagawa.md).
 const char* kSimulate = R"(
 [simulate]
 dimension = 3

@@ -1,13 +1,13 @@
-// V5 (docs/VALIDATION.md): the solid-liquid two-phase dam break of
+// V5 (docs/validation.md): the solid-liquid two-phase dam break of
 // data/validation/dambreak_two_phase run through `pipeline simulate` at a coarse
 // resolution (L0 5 mm instead of 2 mm, h/L0 1.3, c0 15 m/s instead of 1480: >= 10 x the
 // 1.4 m/s velocity scale; one thread), 0-0.2 s. Reports the water and grain fronts and the grain volume
 // concentration downstream of the gate every 0.01 s, and the water front against Martin &
-// Moyce's (1952) dry-bed surge of the same column (a = 0.05 m, height 2a; VALIDATION.md V2):
-// the only digitised reference we hold -- VALIDATION.md gives no V5 curves.
+// Moyce's (1952) dry-bed surge of the same column (a = 0.05 m, height 2a; docs/validation.md V2):
+// the only digitised reference we hold -- docs/validation.md gives no V5 curves.
 // Known (see the report of issue 4): with buoyancy on, the surge outruns both the data and
 // Ritter's bound, because the fluid also fills the grains' volume and takes the buoyancy's
-// reaction (PHYSICS.md 4 has no porosity in the SPH equations); with coupling.buoyancy =
+// reaction (docs/physics.md 4 has no porosity in the SPH equations); with coupling.buoyancy =
 // false the water front follows the uncoupled one.
 // With SABO_VALIDATION_OUT=DIR the table goes to DIR/v5_two_phase.csv
 // (scripts/v5-two-phase-figure plots it).

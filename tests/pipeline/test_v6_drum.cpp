@@ -1,4 +1,4 @@
-// V6 (docs/VALIDATION.md): liquid-solid flow in a rotating drum
+// V6 (docs/validation.md): liquid-solid flow in a rotating drum
 // (data/validation/rotating_drum, a 12 mm slice), run through `pipeline simulate`.
 // Reports the grain bed's height (vertical extent) and width (horizontal chord), mm,
 // averaged over the snapshots of the second half of the run (quasi-steady once the drum

@@ -1,4 +1,4 @@
-// V3 (VALIDATION.md): DEM contact laws against their analytic solutions -- restitution of
+// V3 (docs/validation.md): DEM contact laws against their analytic solutions -- restitution of
 // the linear spring-dashpot on a plane and on a sphere, energy and momentum conservation,
 // and the 5/7 rule of a sliding sphere that starts to roll.
 #include <catch2/catch.hpp>

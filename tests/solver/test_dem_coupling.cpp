@@ -1,4 +1,4 @@
-// V4 (VALIDATION.md): SPH-DEM coupling units on prescribed fluids -- drag law limits, the
+// V4 (docs/validation.md): SPH-DEM coupling units on prescribed fluids -- drag law limits, the
 // terminal settling velocity of a grain, buoyancy at mid-depth and on the bottom of a tank,
 // porosity of a packed lattice, and Newton's third law of the coupling to round-off.
 #include <catch2/catch.hpp>

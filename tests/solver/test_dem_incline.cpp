@@ -1,5 +1,5 @@
-// V3 (VALIDATION.md): a sphere on a triangulated incline (it crosses triangle edges and
-// vertices) against the rigid-body accelerations of PHYSICS.md 3 and 5:
+// V3 (docs/validation.md): a sphere on a triangulated incline (it crosses triangle edges and
+// vertices) against the rigid-body accelerations of docs/physics.md 3 and 5:
 //   slides (tan a > 7/2 mu):       a = g (sin a - mu cos a),  dw/dt = 5/2 mu g cos a / R
 //   rolls without slip:            a = 5/7 g sin a
 //   rolls with rolling torque mu_r R F_n: a = 5/7 g (sin a - mu_r cos a)

@@ -1,4 +1,4 @@
-// V3 (VALIDATION.md): angle of repose of a poured heap. Grains (d = 2 cm +-10 %) are poured
+// V3 (docs/validation.md): angle of repose of a poured heap. Grains (d = 2 cm +-10 %) are poured
 // in small batches onto a rough floor and build a cone; once at rest the cone's flank is
 // fitted. The angle is reported, and asserted only to lie in the physically sensible range
 // for these frictions: with mu_s = 0.5-1 and mu_r = 0.1, DEM heaps of near-monosized
@@ -136,7 +136,7 @@ TEST_CASE("a poured heap (mu_s 0.5, mu_r 0.1) stands at a sensible angle of repo
     reportAndCheck(0.5, 0.1, 45.0);
 }
 
-TEST_CASE("a poured heap (mu_s 1, mu_r 0.1, VALIDATION.md V3) stands at a sensible angle of repose", "[dem][V3]") {
+TEST_CASE("a poured heap (mu_s 1, mu_r 0.1, docs/validation.md V3) stands at a sensible angle of repose", "[dem][V3]") {
     // Friction beyond ~0.6 hardly steepens a heap any more (Zhou et al. 2002, figure 4).
     reportAndCheck(1.0, 0.1, 50.0);
 }

@@ -1,4 +1,4 @@
-// DEM grains against rigid FEM triangles (PHYSICS.md section 5): edge and vertex contacts,
+// DEM grains against rigid FEM triangles (docs/physics.md section 5): edge and vertex contacts,
 // the per-part reaction force, and thread-count independence of the DEM step.
 #include <catch2/catch.hpp>
 #include <cmath>

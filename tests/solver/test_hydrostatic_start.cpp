@@ -1,4 +1,4 @@
-// The hydrostatic start (solver/core/HydrostaticStart.hpp, PHYSICS.md 2): every particle's
+// The hydrostatic start (solver/core/HydrostaticStart.hpp, docs/physics.md 2): every particle's
 // density must give, through the Murnaghan EOS, p = rho0 |g| depth below its free surface --
 // one flat surface along a tilted `up` (a fluid block under tilted gravity), or one per
 // lattice column (a seeded source zone) -- and nothing outside the given range changes.

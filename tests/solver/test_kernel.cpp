@@ -1,4 +1,4 @@
-// Kernel properties (PHYSICS.md section 2): unit integral, zero gradient sum on a full
+// Kernel properties (docs/physics.md section 2): unit integral, zero gradient sum on a full
 // lattice, continuity at R = 1, dW/dr consistent with W, compact support 2h.
 #include <catch2/catch.hpp>
 #include <cmath>

@@ -1,4 +1,4 @@
-// KernelPairs against brute force (Cabana's neighbour-list tests, ARCHITECTURE.md), and
+// KernelPairs against brute force (Cabana's neighbour-list tests, docs/architecture.md), and
 // the coupling sums over it: the sampling as a walk of the grid, the reaction as a brute-force
 // sum over all grains, and both independent of the thread count.
 #include <catch2/catch.hpp>
@@ -100,7 +100,7 @@ TEST_CASE("reaction over the pairs equals the brute-force sum over all grains", 
         addReactionToFluid(m.P, pairs, m.grainGrid, at, force, sum, accel);
         double worst = 0.0, scale = 0.0;
         for (std::size_t a = 0; a < m.P.size(); ++a) {
-            Vec3 ref = Vec3::Zero();  // PHYSICS.md 4: -sum_k F_k (m_a/rho_a) W_ak / (m_a S_k)
+            Vec3 ref = Vec3::Zero();  // docs/physics.md 4: -sum_k F_k (m_a/rho_a) W_ak / (m_a S_k)
             for (std::size_t k = 0; k < m.G.size(); ++k) {
                 const double r = (m.P.x[a] - m.G.x[k]).norm();
                 if (r < m.kernel.support() && at.shepard[k] > 0.0)

@@ -1,4 +1,4 @@
-// Murnaghan EOS, MEPH return mapping and Bingham viscosity (PHYSICS.md 2, 2.1, 2.2).
+// Murnaghan EOS, MEPH return mapping and Bingham viscosity (docs/physics.md 2, 2.1, 2.2).
 #include <catch2/catch.hpp>
 #include <cmath>
 

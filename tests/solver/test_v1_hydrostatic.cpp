@@ -1,4 +1,4 @@
-// V1 (docs/VALIDATION.md): a 2D water column H = 1 m at rest in a box. After settling the
+// V1 (docs/validation.md): a 2D water column H = 1 m at rest in a box. After settling the
 // pressure at depth z is rho g z within 2% below the top two layers; the free surface stays
 // within L0/2 of H; kinetic energy decays; momentum change equals the impulse of gravity
 // and walls; no particle leaves the box.
@@ -58,7 +58,7 @@ TEST_CASE("V1 hydrostatic column: pressure within 2% of rho g z", "[validation][
     double worst = 0;
     for (const auto& [k, sum] : layers) {
         const double depth = H - (k + 0.5) * L0;
-        if (depth < 2.0 * L0) continue;  // top two layers excluded (VALIDATION.md)
+        if (depth < 2.0 * L0) continue;  // top two layers excluded (docs/validation.md)
         const double pm = sum.first / sum.second, pe = water.rho0 * g * depth;
         worst = std::max(worst, std::abs(pm - pe) / pe);
     }

@@ -1,4 +1,4 @@
-// V2 (docs/VALIDATION.md): dam break on a dry bed. Surge front Z = z/a against
+// V2 (docs/validation.md): dam break on a dry bed. Surge front Z = z/a against
 // T = t sqrt(2 g / a), compared with Martin & Moyce (1952, both column sizes) and
 // Koshizuka & Oka (1996): RMS of the relative error over T <= 3 within 10%, in 2D and 3D.
 // Weak compressibility: c0 = 10 and 20 x sqrt(2 g H) give the same front within 2%.

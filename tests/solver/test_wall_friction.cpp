@@ -1,4 +1,4 @@
-// Coulomb friction of the slurry on a wall (PHYSICS.md 5, solver/walls/WallFriction.hpp):
+// Coulomb friction of the slurry on a wall (docs/physics.md 5, solver/walls/WallFriction.hpp):
 // a stiff elastic-plastic block (MEPH, far below yield, so it moves as one body) on a flat
 // free-slip floor with gravity tilted by theta. The floor's push is mostly the mirror
 // images' pressure; Coulomb friction must act on all of it. A sliding block then

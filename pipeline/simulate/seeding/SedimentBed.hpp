@@ -1,5 +1,5 @@
 #pragma once
-// Seeding a sediment zone with DEM grains (issue 5; CASE-YOHUTAGAWA.md: 1,550 spheres at
+// Seeding a sediment zone with DEM grains (issue 5; docs/yohutagawa.md: 1,550 spheres at
 // 1-2 m spacing, 2,800 m3 of solid at porosity 0.6). The sediment is part of the channel:
 // the terrain under the zone is lowered by the thickness d that holds the zone's bulk
 // volume Vs / (1 - n) over its plan area, and that space is filled with grains:

@@ -1,5 +1,5 @@
 #pragma once
-// Seeding the source zone with SPH slurry (CASE-YOHUTAGAWA.md: ~11,300 particles at
+// Seeding the source zone with SPH slurry (docs/yohutagawa.md: ~11,300 particles at
 // L0 ~ 0.8 m for 5,800 m3). Particles sit on a cubic lattice of spacing L0 in columns
 // over the polygon; each carries L0^3, so the seeded volume is count x L0^3 and is
 // matched to the zone's volume by choosing the count:
