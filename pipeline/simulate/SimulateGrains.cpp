@@ -141,7 +141,7 @@ const ParamGroup<GrainBlock, GrainContext>& grainParameters() {
         g.rule([=](const Check& c, S& g, const GrainContext& ctx) {
             g.key = c.element();
             if (ctx.dim != 3)
-                c.fail(numericsParameters().key(&solver::SolverConfig::dim), std::to_string(ctx.dim),
+                c.fail(geometryParameters().key(&solver::SolverConfig::dim), std::to_string(ctx.dim),
                        fmt::format("{} needs a 3D run: grains are spheres, and their volume cannot enter a plane-flow "
                                    "porosity",
                                    g.key));

@@ -143,7 +143,7 @@ SimulationCase readSimulationCase(const CaseFile& cf, const SimulationInputs& in
     }
 
     // The checkpoint guard: every declared key the run's physics depends on, and the walls.
-    sc.fingerprint = numericsParameters().fingerprint(sc.config) + run.fingerprint(sc) +
+    sc.fingerprint = geometryParameters().fingerprint(sc.config) + numericsParameters().fingerprint(sc.config) + run.fingerprint(sc) +
                      outflowParameters().fingerprint(sc.outflow);
     for (std::size_t i = 0; i < sc.materials.size(); ++i)
         sc.fingerprint += materialParameters().fingerprint(sc.materials[i], i);

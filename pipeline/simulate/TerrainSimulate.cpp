@@ -53,7 +53,7 @@ void readTerrainCase(const CaseFile& cf, const SimulationInputs& in, const Seedi
     const auto& numerics = numericsParameters();
     if (sc.config.dim != 3)
         throw InputError(fmt::format("{}: {} = {}: a terrain case runs in 3D (set 3)", file,
-                                     numerics.key(&solver::SolverConfig::dim).name(), sc.config.dim));
+                                     geometryParameters().key(&solver::SolverConfig::dim).name(), sc.config.dim));
     if (sc.config.gravity.x() != 0 || sc.config.gravity.y() != 0 || !(sc.config.gravity.z() < 0))
         throw InputError(fmt::format("{}: {}: a terrain case needs gravity along -z (elevations are z)", file,
                                      numerics.key(&solver::SolverConfig::gravity).name()));
