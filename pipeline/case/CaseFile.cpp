@@ -371,10 +371,6 @@ std::string CaseFile::where(const std::string& key) const { return file_.string(
     throw InputError(fmt::format("{} = {}: {}", cf.where(key), value, what));
 }
 
-void requireKey(const CaseFile& cf, const std::string& key, const std::string& why) {
-    if (!cf.has(key)) throw InputError(fmt::format("{}: required key '{}' is missing ({})", cf.file().string(), key, why));
-}
-
 std::string schemaMarkdown(const std::vector<ParamSpec>& schema) {
     std::string out = "| key | type | unit | default | valid range | meaning |\n|---|---|---|---|---|---|\n";
     for (const auto& s : schema)

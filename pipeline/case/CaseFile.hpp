@@ -93,10 +93,8 @@ private:
 // For the rules the schema cannot express, checked by the stage that reads the key:
 // throws InputError "<file>: <key> = <value>: <what>".
 [[noreturn]] void bad(const CaseFile& cf, const std::string& key, const std::string& value, const std::string& what);
-// Throws InputError "<file>: required key '<key>' is missing (<why>)" unless the file sets `key`.
-void requireKey(const CaseFile& cf, const std::string& key, const std::string& why);
 
-// Markdown table of a schema (the docs/case-file.md).
+// Markdown table of a schema (docs/case-file.md).
 std::string schemaMarkdown(const std::vector<ParamSpec>& schema);
 
 }  // namespace sabo

@@ -12,12 +12,6 @@ namespace sabo {
 
 using solver::Vec3;
 
-namespace case_values {
-
-std::string text(const Vec3& v) { return fmt::format("[{}, {}, {}]", v.x(), v.y(), v.z()); }
-
-}  // namespace case_values
-
 using param::inf;
 using param::requiredBySimulate;
 

@@ -54,9 +54,4 @@ std::vector<RigidPart> readRigidParts(const CaseFile& cf, const solver::SolverCo
 // The same with the two geometry keys read from the case (build-terrain on a generic case).
 std::vector<RigidPart> readRigidParts(const CaseFile& cf);
 
-// A vector as the case file writes it (for messages).
-namespace case_values {
-std::string text(const solver::Vec3& v);
-}  // namespace case_values
-
 }  // namespace sabo

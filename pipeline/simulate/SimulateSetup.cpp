@@ -18,9 +18,11 @@
 namespace sabo {
 
 using solver::Vec3;
-using case_values::text;
 
 namespace {
+
+// A position as the case file writes a vector, for the overlap messages.
+std::string text(const Vec3& v) { return fmt::format("[{}, {}, {}]", v.x(), v.y(), v.z()); }
 
 // Materials without c0 (it depends on the velocity scale, known once fluids and walls are).
 std::vector<solver::MaterialParams> readMaterials(const CaseFile& cf) {
