@@ -82,7 +82,7 @@ void Solver::prepare(bool resuming) {
     for (const auto& m : materials_) pCutOfMaterial_.push_back(m.p_cut);
     rhoFloorOfMaterial_.clear();
     for (const auto& m : materials_) rhoFloorOfMaterial_.push_back(config_.density_floor ? density_floor::of(m) : 0.0);
-    walls_.prepare(n);
+    walls_.prepare(n, config_.contact);
     sizeScratch(n);
     for (std::size_t i = 0; i < n; ++i) rhoPair_[i] = pairDensity(i);
     state_.partForces.resize(partNames().size(), Vec3::Zero());
@@ -343,11 +343,10 @@ void Solver::forEachImageSet(std::size_t i, const mirror_wall::Plane* planes, F&
 
 template <int NP>
 void Solver::sumImageKinematics(std::size_t i, const mirror_wall::PlaneSet<NP>& planes, const std::uint32_t* js,
-                                std::uint32_t count, const Vec3& wallVelocity, Mat3& L, double& drho) const {
+                                std::uint32_t count, const Vec3& wallVelocity, bool noSlip, Mat3& L, double& drho) const {
     const Particles& P = particles_;
     const double *X = P.x.data()->data(), *V = P.v.data()->data(), *m = P.m.data(), *rho = rhoPair_.data();
     const Xyz xi = xyz(P.x[i]), vi = xyz(P.v[i]);
-    const bool noSlip = config_.contact.no_slip;
     const Xyz vw2 = xyz(2.0 * wallVelocity);
     const Kernel& kernel = kernel_;
     double l0 = 0, l1 = 0, l2 = 0, l3 = 0, l4 = 0, l5 = 0, l6 = 0, l7 = 0, l8 = 0, d = 0;
@@ -373,7 +372,7 @@ void Solver::sumImageKinematics(std::size_t i, const mirror_wall::PlaneSet<NP>& 
 
 template <int NP>
 Vec3 Solver::sumImageMomentum(std::size_t i, const mirror_wall::PlaneSet<NP>& planes, const std::uint32_t* js,
-                              std::uint32_t count, const Vec3& wallVelocity) const {
+                              std::uint32_t count, const Vec3& wallVelocity, bool noSlip) const {
     const Particles& P = particles_;
     const double *X = P.x.data()->data(), *V = P.v.data()->data(), *m = P.m.data(), *rho = rhoPair_.data();
     const double *c = soundSpeed_.data(), *p = P.p.data(), *pCut = pCutOfMaterial_.data();
@@ -383,7 +382,6 @@ Vec3 Solver::sumImageMomentum(std::size_t i, const mirror_wall::PlaneSet<NP>& pl
     const double h = kernel_.h(), alpha = config_.av_alpha, beta = config_.av_beta;
     const double rhoi = rhoPair_[i], ci = soundSpeed_[i], pri = pOverRho2_[i];
     const Sym3 sri = sOverRho2_[i];
-    const bool noSlip = config_.contact.no_slip;
     const Xyz vw2 = xyz(2.0 * wallVelocity);
     const Kernel& kernel = kernel_;
     double ax = 0, ay = 0, az = 0;
@@ -424,7 +422,8 @@ void Solver::stressAndDensityRate(double dt) {
             mirror_wall::Plane planes[FluidWalls::maxHits];
             walls_.planes(i, planes);
             forEachImageSet<false>(i, planes, [&](const auto& set, unsigned mask, const std::uint32_t* js, std::uint32_t count) {
-                sumImageKinematics(i, set, js, count, walls_.imageWallVelocity(i, mask), L, drho);
+                sumImageKinematics(i, set, js, count, walls_.imageWallVelocity(i, mask), walls_.imageNoSlip(i, mask), L,
+                                   drho);
             });
         }
         P.drho[i] = drho;
@@ -464,7 +463,8 @@ void Solver::pairForcesAndGravity() {
         if (walls_.hasImages(i)) {  // mirror images: their force is the walls' force
             forEachImageSet<true>(i, planes, [&](const auto& set, unsigned mask, const std::uint32_t* js, std::uint32_t count) {
                 pairs += count;
-                const Vec3 share = sumImageMomentum(i, set, js, count, walls_.imageWallVelocity(i, mask)) /
+                const Vec3 share = sumImageMomentum(i, set, js, count, walls_.imageWallVelocity(i, mask),
+                                                    walls_.imageNoSlip(i, mask)) /
                                    double(mirror_wall::planeCount(mask));
                 for (int q = 0; q < nPlanes; ++q)  // corner images are shared
                     if ((mask >> q) & 1u) wallAcc[q] += share;
@@ -481,7 +481,7 @@ void Solver::pairForcesAndGravity() {
 
 void Solver::wallContact(double dt) {
     walls_.contact(particles_, materials_, 0.5 * config_.particle_spacing, dt, config_.contact, config_.dim,
-                   state_.partForces);
+                   config_.gravity.norm(), state_.time, state_.partForces);
 }
 
 }  // namespace sabo::solver

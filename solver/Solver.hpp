@@ -153,14 +153,14 @@ private:
     void sumFluidKinematics(std::size_t i, Mat3& L, double& drho) const;
     Vec3 sumFluidMomentum(std::size_t i) const;
     // The same over the mirror images, across one plane set, of the neighbours js of i
-    // (docs/physics.md 5, MirrorWall.hpp); wallVelocity = imageWallVelocity of the set (no-slip
-    // images). Kinematics adds to L and drho. The momentum sum is the walls' share.
+    // (docs/physics.md 5, MirrorWall.hpp); wallVelocity = imageWallVelocity of the set, noSlip =
+    // imageNoSlip (its part's basal law). Kinematics adds to L and drho. The momentum sum is the walls' share.
     template <int NP>
     void sumImageKinematics(std::size_t i, const mirror_wall::PlaneSet<NP>& planes, const std::uint32_t* js,
-                            std::uint32_t count, const Vec3& wallVelocity, Mat3& L, double& drho) const;
+                            std::uint32_t count, const Vec3& wallVelocity, bool noSlip, Mat3& L, double& drho) const;
     template <int NP>
     Vec3 sumImageMomentum(std::size_t i, const mirror_wall::PlaneSet<NP>& planes, const std::uint32_t* js,
-                          std::uint32_t count, const Vec3& wallVelocity) const;
+                          std::uint32_t count, const Vec3& wallVelocity, bool noSlip) const;
     // FluidWalls::forEachImageSet over i's neighbour list.
     template <bool Replay, class F>
     void forEachImageSet(std::size_t i, const mirror_wall::Plane* planes, F&& f);

@@ -5,6 +5,7 @@
 #include "pipeline/simulate/SimulateParameters.hpp"
 
 #include "pipeline/rigid/RigidParts.hpp"
+#include "pipeline/simulate/BasalParameters.hpp"
 
 #include "pipeline/simulate/Simulate.hpp"
 #include "pipeline/simulate/SimulateGrains.hpp"
@@ -63,33 +64,12 @@ const ParamGroup<solver::SolverConfig>& numericsParameters() {
                   .doc = "Segment penalty scale (LS-DYNA SLSFAC) of particle-wall contact (docs/physics.md 5)."});
         g.number("contact.sofscl", in(&S::contact, &C::sofscl),
                  {.min = 0, .max = 1, .doc = "Soft-constraint scale: contact stiffness at least SOFSCL m / dt^2."});
-        const Key friction = g.number(
-            "contact.friction", in(&S::contact, &C::friction),
-            {.min = 0, .max = 2,
-             .doc = "Coulomb friction coefficient between fluid particles and walls: tangential force at most mu N, N "
-                    "the wall's whole normal push (mirror images and penalty). With friction_weakening_speed set, its "
-                    "value at rest."});
-        const Key weakened = g.number(
-            "contact.friction_weakened", in(&S::contact, &C::friction_weakened),
-            {.min = 0, .max = 2,
-             .doc = "mu_w, the fluid-wall friction at high slip speed v: mu(v) = mu_w + (mu - mu_w) / (1 + v / U_w) "
-                    "(velocity weakening, Lucas, Mangeney & Ampuero 2014); at most simulate.contact.friction."});
-        g.number("contact.friction_weakening_speed", in(&S::contact, &C::friction_weakening_speed),
-                 {.unit = "m/s", .min = 0, .max = inf, .minExclusive = true,
-                  .doc = "U_w, the slip speed at which mu is halfway from its value at rest to mu_w; inf = constant "
-                         "mu (no weakening)."});
-        g.boolean("contact.no_slip", in(&S::contact, &C::no_slip),
-                  {.doc = "No-slip walls for the fluid: mirror images carry 2 v_wall - v in the viscous terms (Adami et "
-                          "al. 2012); false: free slip."});
         g.number("contact.damping_ratio", in(&S::contact, &C::damping_ratio),
                  {.min = 0, .max = 1, .doc = "Contact damping as a fraction of critical."});
 
         g.rule([=](const Check& c, S& s) {
             if (s.dim == 2 && s.gravity.y() != 0.0)
                 c.fail(gravity, "the y component must be 0 in a 2D (x-z plane) run");
-            if (!(s.contact.friction_weakened <= s.contact.friction))
-                c.fail(weakened, fmt::format("must be at most {} ({}): weakening lowers mu from its value at rest",
-                                             c.name(friction), s.contact.friction));
         });
     });
     return g;
@@ -324,7 +304,7 @@ const ParamGroup<FluidBlock, FluidContext>& fluidParameters() {
 
 std::vector<ParamSpec> simulateParameters() {
     return specsOf(geometryParameters(), numericsParameters(), runParameters(), outflowParameters(), materialParameters(), fluidParameters(),
-                   rigidParameters(), grainMaterialParameters(), grainParameters(), couplingParameters(),
+                   rigidParameters(), basalParameters(), grainMaterialParameters(), grainParameters(), couplingParameters(),
                    seedingParameters(), scenarioParameters());
 }
 

@@ -1,5 +1,7 @@
 #include "pipeline/simulate/SimulateSetup.hpp"
 
+#include "pipeline/simulate/BasalParameters.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -92,6 +94,8 @@ SimulationCase readSimulationCase(const CaseFile& cf, const SimulationInputs& in
     sc.grains = readGrainCase(cf, sc.config);
     if (terrain) addSedimentGrains(cf, seeding, sc);
     outflowParameters().read(cf, sc.outflow, OutflowContext{terrain, sc.config.dim, sc.rigids});
+    const std::vector<BasalSpec> basal = basalParameters().readAll(cf);
+    sc.config.contact.basal_by_part = basalLawsByPart(cf, basal, sc.rigids);
 
     // Velocity scale: free fall from the highest fluid point to the lowest point of the
     // case, plus the initial kinetic energy, heights measured against gravity.
@@ -150,6 +154,7 @@ SimulationCase readSimulationCase(const CaseFile& cf, const SimulationInputs& in
     for (std::size_t i = 0; i < sc.materials.size(); ++i)
         sc.fingerprint += materialParameters().fingerprint(sc.materials[i], i);
     for (std::size_t i = 0; i < sc.fluids.size(); ++i) sc.fingerprint += fluidParameters().fingerprint(sc.fluids[i], i);
+    for (std::size_t i = 0; i < basal.size(); ++i) sc.fingerprint += basalParameters().fingerprint(basal[i], i);
     if (terrain) sc.fingerprint += seedingParameters().fingerprint(seeding);
     sc.fingerprint += sc.grains.fingerprint;
     for (const auto& r : sc.rigids) {

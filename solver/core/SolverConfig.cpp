@@ -15,13 +15,22 @@ void SolverConfig::validate(const std::string& where) const {
     SABO_EXPECT(where, delta_sph >= 0.0 && delta_sph <= 0.5, delta_sph);
     SABO_EXPECT(where, contact.penalty_alpha >= 0.0 && contact.penalty_alpha <= 10.0, contact.penalty_alpha);
     SABO_EXPECT(where, contact.sofscl >= 0.0 && contact.sofscl <= 1.0, contact.sofscl);
-    SABO_EXPECT(where, contact.friction >= 0.0 && contact.friction <= 2.0, contact.friction);
-    // Weakening lowers mu from its value at rest.
-    SABO_EXPECT(where, contact.friction_weakened >= 0.0 && contact.friction_weakened <= contact.friction,
-                contact.friction_weakened);
-    SABO_EXPECT(where, contact.friction_weakening_speed > 0.0, contact.friction_weakening_speed);
     SABO_EXPECT(where, contact.damping_ratio >= 0.0 && contact.damping_ratio <= 1.0, contact.damping_ratio);
     SABO_EXPECT(where, reorder_interval >= 1, reorder_interval);
+    contact.basal.validate(where + ": contact.basal");
+    for (std::size_t k = 0; k < contact.basal_by_part.size(); ++k)
+        contact.basal_by_part[k].validate(where + ": contact.basal_by_part[" + std::to_string(k) + "]");
+}
+
+void BasalLaw::validate(const std::string& where) const {
+    SABO_EXPECT(where, mu >= 0.0 && mu <= 2.0, mu);
+    // Weakening lowers mu from its value at rest.
+    SABO_EXPECT(where, mu_weakened >= 0.0 && mu_weakened <= mu, mu_weakened);
+    SABO_EXPECT(where, weakening_speed > 0.0, weakening_speed);
+    SABO_EXPECT(where, xi > 0.0, xi);
+    SABO_EXPECT(where, cohesion >= 0.0, cohesion);
+    SABO_EXPECT(where, pore_pressure_ratio >= 0.0 && pore_pressure_ratio < 1.0, pore_pressure_ratio);
+    SABO_EXPECT(where, pore_pressure_relaxation > 0.0, pore_pressure_relaxation);
 }
 
 }  // namespace sabo::solver

@@ -4,7 +4,9 @@
 // fill this struct: pipeline/SimulateParameters.cpp declares them).
 #include <limits>
 #include <string>
+#include <vector>
 
+#include "solver/core/BasalLawParams.hpp"
 #include "solver/core/Kernel.hpp"
 #include "solver/core/Vec3.hpp"
 
@@ -14,17 +16,12 @@ namespace sabo::solver {
 struct ContactParams {
     double penalty_alpha = 0.1;  // segment penalty scale alpha (LS-DYNA SLSFAC), [0, 10]
     double sofscl = 0.1;         // soft-constraint scale: K >= SOFSCL m / dt^2, [0, 1]
-    double friction = 0.0;       // Coulomb coefficient mu (SPH-terrain 0 in the paper), [0, 2];
-                                 // with weakening, its value at rest (slip speed 0)
-    // Velocity weakening (Lucas, Mangeney & Ampuero 2014, Nat. Commun. 5:3417):
-    // mu(v) = mu_w + (mu - mu_w) / (1 + v / U_w), v the slip speed. U_w = inf: constant mu.
-    double friction_weakened = 0.0;  // mu_w, the limit at high slip speed, [0, friction]
-    double friction_weakening_speed = std::numeric_limits<double>::infinity();  // U_w, m/s, > 0
     double damping_ratio = 0.2;  // eta_c as a fraction of critical damping 2 sqrt(m K), [0, 1]
-    // Mirror images behind walls carry -v in the viscous terms (artificial viscosity and
-    // the velocity gradient) instead of the reflected v: a no-slip wall (Adami et al. 2012,
-    // section 2.3, wall velocity 0). The continuity term always uses the reflection.
-    bool no_slip = false;
+    // The fluid's basal resistance law (docs/physics.md 5b): `basal` on every wall part, or
+    // basal_by_part[k] on global part k (WallSet numbering) when given for every part.
+    BasalLaw basal;
+    std::vector<BasalLaw> basal_by_part;
+    const BasalLaw& basalLaw(std::size_t part) const { return basal_by_part.empty() ? basal : basal_by_part[part]; }
 };
 
 struct SolverConfig {

@@ -6,7 +6,10 @@
 
 #include "solver/neighbors/CellGrid.hpp"
 #include "solver/walls/SurfaceContact.hpp"
-#include "solver/walls/WallFriction.hpp"
+#include "solver/walls/BasalLaw.hpp"
+#include "core/Error.hpp"
+
+#include <fmt/format.h>
 
 namespace sabo::solver {
 
@@ -14,10 +17,23 @@ int FluidWalls::add(TriangleSurface surface, double support, const std::string& 
     const int first = walls_.add(std::move(surface), where);
     // Mirror images reach 2h; the bins also serve the wall candidates, 2h + skin.
     walls_.bin(support * (1.0 + skinFraction));
+    support_ = support;
     return first;
 }
 
-void FluidWalls::prepare(std::size_t n) {
+void FluidWalls::prepare(std::size_t n, const ContactParams& c) {
+    const std::size_t parts = walls_.partNames().size();
+    if (!c.basal_by_part.empty() && c.basal_by_part.size() != parts)
+        throw InputError(fmt::format("solver: {} basal laws for {} wall parts (give one per part, or none)",
+                                     c.basal_by_part.size(), parts));
+    partLaw_.clear();
+    partNoSlip_.clear();
+    for (std::size_t k = 0; k < parts; ++k) {
+        partLaw_.push_back(c.basalLaw(k));
+        partNoSlip_.push_back(partLaw_.back().noSlip() ? 1 : 0);
+    }
+    anyNoSlip_ = std::any_of(partLaw_.begin(), partLaw_.end(), [](const BasalLaw& b) { return b.noSlip(); });
+    anyResists_ = std::any_of(partLaw_.begin(), partLaw_.end(), [](const BasalLaw& b) { return b.resists(); });
     anySpin_ = walls_.anySpinning();
     resize(n);
     if (anySpin_) std::fill(wallVelocity_.begin(), wallVelocity_.end(), Vec3::Zero());
@@ -123,7 +139,7 @@ void FluidWalls::findHits(const Particles& P, double support, int dim) {
 }
 
 void FluidWalls::contact(Particles& P, const std::vector<MaterialParams>& materials, double rc, double dt,
-                         const ContactParams& c, int dim, std::vector<Vec3>& partForces) {
+                         const ContactParams& c, int dim, double g, double t, std::vector<Vec3>& partForces) {
     const auto n = static_cast<std::int64_t>(P.size());
 #pragma omp parallel for schedule(static) if (n >= parallelMinParticles)
     for (std::int64_t i = 0; i < n; ++i) {
@@ -138,7 +154,10 @@ void FluidWalls::contact(Particles& P, const std::vector<MaterialParams>& materi
             const auto& [hit, w] = hits_[slot];
             Vec3& fw = force_[slot];
             fw += surface_contact::force(walls_[w], hit, slave, dt, c);
-            fw += wall_friction::coulomb(slave.v, hit.normal, fw.dot(hit.normal), P.m[i], dt, c);
+            if (anyResists_) {
+                const basal::Contact bed{slave.v, hit.normal, fw.dot(hit.normal), P.m[i], P.rho[i], hit.distance, support_};
+                fw += basal::force(partLaw_[walls_.part(w, hit.part)], bed, g, t, dt);
+            }
             f += fw;
         }
         // Plane flow: rounding in the closest point must not push y off 0 (a 2D run

@@ -8,9 +8,9 @@
 //                what the two pair passes of Solver (stressAndDensityRate,
 //                pairForcesAndGravity) read to sum the mirror images, and where the second
 //                leaves the images' force on each hit;
-//   contact      the penalty contact (SurfaceContact.hpp) and Coulomb friction on the
-//                wall's whole normal push (WallFriction.hpp), with the reactions on the
-//                wall parts.
+//   contact      the penalty contact (SurfaceContact.hpp) and the basal law of each hit's
+//                wall part on the wall's whole normal push (BasalLaw.hpp), with the
+//                reactions on the wall parts.
 // The per-particle arrays follow the particles through a reorder or the outflow (permute).
 // Every loop is gather-style or summed in particle order: the same bits for any thread count.
 #include <algorithm>
@@ -37,8 +37,10 @@ public:
     int add(TriangleSurface surface, double support, const std::string& where);
     const std::vector<std::string>& partNames() const { return walls_.partNames(); }
 
-    // Before the first step (initialize, resume) with n particles: the lists are made afresh.
-    void prepare(std::size_t n);
+    // Before the first step (initialize, resume) with n particles: the lists are made afresh;
+    // each part's basal law is c.basalLaw(part) (throws InputError unless c gives one law
+    // or one per part).
+    void prepare(std::size_t n, const ContactParams& c);
     // The per-particle arrays for n particles (their values are recomputed every step).
     void resize(std::size_t n);
     // New particle k is old order[k] of `before` (order may be a selection: the outflow).
@@ -71,6 +73,15 @@ public:
         while (!((mask >> k) & 1u)) ++k;
         return wallVelocity_[i * maxHits + k];
     }
+    // The image set `mask` of i's neighbours is no-slip: its first plane's wall part has the
+    // no_slip law (BasalLaw.hpp; a corner takes its first plane's, as for the velocity).
+    bool imageNoSlip(std::size_t i, unsigned mask) const {
+        if (!anyNoSlip_) return false;
+        int k = 0;
+        while (!((mask >> k) & 1u)) ++k;
+        const Hit& h = hits_[i * maxHits + k];
+        return partNoSlip_[walls_.part(h.wall, h.hit.part)] != 0;
+    }
     // The force on i from behind each of its hits (maxHits slots): Solver::pairForcesAndGravity
     // writes the mirror images' share, contact() adds the penalty and friction.
     Vec3* imageForces(std::size_t i) { return &force_[i * maxHits]; }
@@ -91,10 +102,11 @@ public:
                          const Neighbours& nb, double support, F&& f) const;
 
     // Wall forces on each particle: the mirror images' (imageForces), the penalty contact
-    // that keeps particles out, and Coulomb friction on their sum's normal part; into P.fc
-    // and P.a. Their reactions go to the wall parts (partForces, N). rc: the contact radius.
+    // that keeps particles out, and the basal law of the part on their sum's normal part;
+    // into P.fc and P.a. Their reactions go to the wall parts (partForces, N). rc: the
+    // contact radius, g: the magnitude of gravity (m/s2), t: the time (s).
     void contact(Particles& P, const std::vector<MaterialParams>& materials, double rc, double dt,
-                 const ContactParams& c, int dim, std::vector<Vec3>& partForces);
+                 const ContactParams& c, int dim, double g, double t, std::vector<Vec3>& partForces);
 
 private:
     WallSet walls_;
@@ -114,6 +126,10 @@ private:
     std::vector<Vec3> cacheAt_, cacheScratch_;  // where the lists were made (NaN: none)
     std::vector<Hit> hits_;                     // maxHits slots per particle
     std::vector<std::uint8_t> hitCount_;
+    std::vector<BasalLaw> partLaw_;   // per global part (prepare)
+    std::vector<std::uint8_t> partNoSlip_;
+    bool anyNoSlip_ = false, anyResists_ = false;
+    double support_ = 0.0;            // 2h: the reach of the hits, the bed area shares' support
     bool anySpin_ = false;            // a wall spins: wallVelocity_ is filled
     std::vector<Vec3> wallVelocity_;  // m/s, per hit slot: the wall's velocity at the hit
     std::vector<Vec3> force_;         // N, per hit slot (imageForces)

@@ -67,7 +67,7 @@ struct DamBreak2D {
         c.particle_spacing = L0;
         c.h_over_L0 = 1.3;
         c.av_alpha = alpha;
-        c.contact.no_slip = noSlip;
+        c.contact.basal.law = noSlip ? solver::BasalLawKind::NoSlip : solver::BasalLawKind::FreeSlip;
         return c;
     }
     static solver::MaterialParams water(double c0) {

@@ -1,4 +1,4 @@
-// Coulomb friction of the slurry on a wall (docs/physics.md 5, solver/walls/WallFriction.hpp):
+// Coulomb friction of the slurry on a wall (docs/physics.md 5b, solver/walls/BasalLaw.hpp):
 // a stiff elastic-plastic block (MEPH, far below yield, so it moves as one body) on a flat
 // free-slip floor with gravity tilted by theta. The floor's push is mostly the mirror
 // images' pressure; Coulomb friction must act on all of it. A sliding block then
@@ -43,7 +43,7 @@ double meanX(const solver::Particles& P) {
 
 // 2D block 0.4 m x 0.1 m at L0 0.02 m (100 particles) on a floor 4 m long, launched
 // down the slope at v0.
-Slide slide(const solver::ContactParams& contact, double v0 = 0.0) {
+Slide slide(const solver::BasalLaw& law, double v0 = 0.0) {
     const double L0 = 0.02;
     solver::SolverConfig c;
     c.dim = 2;
@@ -51,7 +51,7 @@ Slide slide(const solver::ContactParams& contact, double v0 = 0.0) {
     c.h_over_L0 = 1.3;
     c.av_alpha = 0.5;  // damps the block's elastic ringing
     c.gravity = Vec3(g * std::sin(theta), 0.0, -g * std::cos(theta));
-    c.contact = contact;
+    c.contact.basal = law;
     solver::MaterialParams m;
     m.name = "block";
     m.model = solver::MaterialModel::ElasticPlasticHydro;
@@ -81,17 +81,17 @@ Slide slide(const solver::ContactParams& contact, double v0 = 0.0) {
     return out;
 }
 
-solver::ContactParams coulomb(double mu) {
-    solver::ContactParams c;
-    c.friction = mu;
+solver::BasalLaw coulomb(double mu) {
+    solver::BasalLaw c;
+    c.law = solver::BasalLawKind::Coulomb;
+    c.mu = mu;
     return c;
 }
 
 // The rigid block's speed at t from dv/dt = g (sin theta - mu(v) cos theta), held at 0 once
 // it stops (mu(0) > tan theta): RK4 at 1e-5 s.
-double blockSpeed(const solver::ContactParams& c, double v0, double t) {
-    auto mu = [&](double v) { return c.friction_weakened + (c.friction - c.friction_weakened) /
-                                                               (1.0 + std::abs(v) / c.friction_weakening_speed); };
+double blockSpeed(const solver::BasalLaw& c, double v0, double t) {
+    auto mu = [&](double v) { return c.mu_weakened + (c.mu - c.mu_weakened) / (1.0 + std::abs(v) / c.weakening_speed); };
     auto a = [&](double v) { return g * (std::sin(theta) - mu(v) * std::cos(theta)); };
     const double dt = 1e-5;
     double v = v0;
@@ -129,9 +129,9 @@ TEST_CASE("Velocity-weakening wall friction: a block at rest is held, a fast one
           "[friction]") {
     // mu 0.5 at rest, 0.1 when fast, U_w 1 m/s: mu(v*) = tan 20 deg at v* = 0.52 m/s, an
     // unstable balance. Faster, the block runs away; slower, it stops and is held.
-    solver::ContactParams c = coulomb(0.5);
-    c.friction_weakened = 0.1;
-    c.friction_weakening_speed = 1.0;
+    solver::BasalLaw c = coulomb(0.5);
+    c.mu_weakened = 0.1;
+    c.weakening_speed = 1.0;
     const Slide rest = slide(c);
     std::cout << "weakening friction, at rest: travel " << rest.travel << " m (held: 0)\n";
     CHECK(std::abs(rest.travel) < 0.005);
@@ -161,14 +161,13 @@ TEST_CASE("Velocity-weakening wall friction: a block at rest is held, a fast one
 TEST_CASE("Velocity-weakening wall friction rejects mu_w above mu and a non-positive U_w", "[friction]") {
     solver::SolverConfig c;
     c.particle_spacing = 0.02;
-    c.contact = coulomb(0.2);
-    c.contact.friction_weakened = 0.3;
-    CHECK_THROWS_WITH(c.validate("case.toml: simulate"),
-                      Catch::Contains("contact.friction_weakened") &&
-                          Catch::Contains("contact.friction_weakened <= contact.friction") && Catch::Contains("0.3"));
-    c.contact.friction_weakened = 0.1;
-    c.contact.friction_weakening_speed = 0.0;
-    CHECK_THROWS_WITH(c.validate("case.toml: simulate"), Catch::Contains("contact.friction_weakening_speed"));
-    c.contact.friction_weakening_speed = 2.0;
+    c.contact.basal = coulomb(0.2);
+    c.contact.basal.mu_weakened = 0.3;
+    CHECK_THROWS_WITH(c.validate("solver"), Catch::Contains("contact.basal") &&
+                                                Catch::Contains("mu_weakened <= mu") && Catch::Contains("0.3"));
+    c.contact.basal.mu_weakened = 0.1;
+    c.contact.basal.weakening_speed = 0.0;
+    CHECK_THROWS_WITH(c.validate("solver"), Catch::Contains("weakening_speed > 0.0"));
+    c.contact.basal.weakening_speed = 2.0;
     CHECK_NOTHROW(c.validate("case.toml: simulate"));
 }

@@ -1,0 +1,147 @@
+// [[basal]]: which basal law each wall part gives the fluid, and its parameters
+// (docs/physics.md 5b). The grains keep their DEM-wall contact ([[grain_material]]).
+#include "pipeline/simulate/BasalParameters.hpp"
+
+#include "core/Error.hpp"
+
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
+#include <optional>
+
+namespace sabo {
+
+using param::inf;
+using solver::BasalLaw;
+using solver::BasalLawKind;
+
+const ParamGroup<BasalSpec>& basalParameters() {
+    static const auto g = declare<BasalSpec>("basal[]", [](ParamGroup<BasalSpec>& g) {
+        using S = BasalSpec;
+        using L = BasalLaw;
+        const Key parts = g.strings(
+            "parts", &S::parts,
+            {.defaultText = "every part no other [[basal]] names",
+             .doc = "Wall parts this law applies to, by the names of probes.csv (\"terrain\", \"check_dam\", "
+                    "\"tank.floor\"), or a [[rigid]] part's name for all its parts (\"tank\"). Parts no entry names "
+                    "are free slip."});
+        const Key law = g.choice(
+            "law", in(&S::law, &L::law),
+            {{"free_slip", BasalLawKind::FreeSlip},
+             {"no_slip", BasalLawKind::NoSlip},
+             {"coulomb", BasalLawKind::Coulomb},
+             {"voellmy", BasalLawKind::Voellmy},
+             {"pore_pressure_coulomb", BasalLawKind::PorePressureCoulomb}},
+            {.required = true,
+             .doc = "free_slip: no shear; no_slip: mirror images carry 2 v_wall - v (Adami et al. 2012); coulomb: "
+                    "S = mu N; voellmy: S = mu N + rho g u^2 / xi (+ cohesion, RAMMS); pore_pressure_coulomb: "
+                    "S = mu (1 - lambda) N, lambda = pore_pressure_ratio exp(-t / pore_pressure_relaxation_time). "
+                    "N the bed's normal stress, u the slip speed (docs/physics.md 5b)."});
+        const Key mu = g.number("mu", in(&S::law, &L::mu),
+                                {.defaultText = "(coulomb, voellmy, pore_pressure_coulomb: required)", .min = 0,
+                                 .max = 2, .doc = "Friction coefficient of the bed (debris flows: about 0.05-0.3)."});
+        const Key weakened = g.number(
+            "mu_weakened", in(&S::law, &L::mu_weakened),
+            {.defaultText = "(coulomb only) 0", .min = 0, .max = 2,
+             .doc = "coulomb: mu_w, the coefficient at high slip speed u: mu(u) = mu_w + (mu - mu_w) / (1 + u / U_w) "
+                    "(velocity weakening, Lucas, Mangeney & Ampuero 2014); at most mu."});
+        const Key speed = g.number(
+            "weakening_speed", in(&S::law, &L::weakening_speed),
+            {.unit = "m/s", .defaultText = "(coulomb only) inf", .min = 0, .max = inf, .minExclusive = true,
+             .doc = "coulomb: U_w, the slip speed at which mu is halfway to mu_w; inf = constant mu."});
+        const Key xi = g.number("xi", in(&S::law, &L::xi),
+                                {.unit = "m/s2", .defaultText = "(voellmy: required)", .min = 0, .max = inf,
+                                 .minExclusive = true,
+                                 .doc = "voellmy: turbulence coefficient xi (debris flows: about 100-1,000 m/s2)."});
+        const Key cohesion = g.number(
+            "cohesion", in(&S::law, &L::cohesion),
+            {.unit = "Pa", .defaultText = "(voellmy only) 0", .min = 0, .max = inf,
+             .doc = "voellmy: cohesion C, adding (1 - mu) C (1 - exp(-N / C)) to S (RAMMS::DEBRIS FLOW)."});
+        const Key ratio = g.number(
+            "pore_pressure_ratio", in(&S::law, &L::pore_pressure_ratio),
+            {.defaultText = "(pore_pressure_coulomb: required)", .min = 0, .max = 1, .maxExclusive = true,
+             .doc = "pore_pressure_coulomb: lambda0, the basal pore pressure as a fraction of the bed's normal "
+                    "stress at release (0: dry Coulomb; near 1: liquefied)."});
+        const Key relaxation = g.number(
+            "pore_pressure_relaxation_time", in(&S::law, &L::pore_pressure_relaxation),
+            {.unit = "s", .defaultText = "(pore_pressure_coulomb only) inf", .min = 0, .max = inf,
+             .minExclusive = true,
+             .doc = "pore_pressure_coulomb: T in lambda = lambda0 exp(-t / T), t the time since release; inf = a "
+                    "constant ratio."});
+
+        g.rule([=](const Check& c, S& s) {
+            const BasalLawKind k = s.law.law;
+            const std::string why = fmt::format("law = \"{}\" needs it", c.chosen(law));
+            auto only = [&](const Key& key, bool allowed, const char* laws) {
+                if (!allowed && c.has(key))
+                    c.fail(key, fmt::format("applies to law = {} only (this entry's law is \"{}\")", laws, c.chosen(law)));
+            };
+            const bool coulomb = k == BasalLawKind::Coulomb, voellmy = k == BasalLawKind::Voellmy,
+                       pore = k == BasalLawKind::PorePressureCoulomb;
+            if (coulomb || voellmy || pore) c.require(mu, why);
+            else only(mu, false, "\"coulomb\", \"voellmy\" or \"pore_pressure_coulomb\"");
+            only(weakened, coulomb, "\"coulomb\"");
+            only(speed, coulomb, "\"coulomb\"");
+            if (voellmy) c.require(xi, why);
+            else only(xi, false, "\"voellmy\"");
+            only(cohesion, voellmy, "\"voellmy\"");
+            if (pore) c.require(ratio, why);
+            else only(ratio, false, "\"pore_pressure_coulomb\"");
+            only(relaxation, pore, "\"pore_pressure_coulomb\"");
+            if (!(s.law.mu_weakened <= s.law.mu))
+                c.fail(weakened, fmt::format("must be at most {} ({}): weakening lowers mu from its value at rest",
+                                             c.name(mu), s.law.mu));
+        });
+    });
+    return g;
+}
+
+std::vector<BasalLaw> basalLawsByPart(const CaseFile& cf, const std::vector<BasalSpec>& specs,
+                                      const std::vector<RigidPart>& rigids) {
+    struct Part {
+        std::string name, rigid;
+    };
+    std::vector<Part> parts;
+    for (const auto& r : rigids)
+        for (const auto& p : r.surface.partNames) parts.push_back({p, r.name});
+    std::vector<BasalLaw> out(parts.size());
+    std::vector<int> by(parts.size(), -1);  // the entry that set each part
+    const Key partsKey = basalParameters().key(&BasalSpec::parts);
+    std::optional<std::size_t> fallback;
+    for (std::size_t e = 0; e < specs.size(); ++e) {
+        const std::string where = cf.where(partsKey.at(e));
+        if (specs[e].parts.empty()) {
+            if (fallback)
+                throw InputError(fmt::format("{}: no parts given, as in {} already: only one [[basal]] entry may apply "
+                                             "to every part no other names (give its parts)",
+                                             where, partsKey.at(*fallback)));
+            fallback = e;
+            continue;
+        }
+        for (const std::string& name : specs[e].parts) {
+            bool found = false;
+            for (std::size_t k = 0; k < parts.size(); ++k) {
+                if (parts[k].name != name && parts[k].rigid != name) continue;
+                found = true;
+                if (by[k] >= 0 && by[k] != int(e))
+                    throw InputError(fmt::format("{} = \"{}\": part '{}' has a law already ({})", where, name,
+                                                 parts[k].name, partsKey.at(std::size_t(by[k]))));
+                out[k] = specs[e].law;
+                by[k] = int(e);
+            }
+            if (!found) {
+                std::vector<std::string> names;
+                for (const auto& p : parts) names.push_back(p.name);
+                throw InputError(fmt::format("{} = \"{}\": no wall part or [[rigid]] part of that name (the walls' "
+                                             "parts: {})",
+                                             where, name, names.empty() ? "none" : fmt::format("{}", fmt::join(names, ", "))));
+            }
+        }
+    }
+    if (fallback)
+        for (std::size_t k = 0; k < parts.size(); ++k)
+            if (by[k] < 0) out[k] = specs[*fallback].law;
+    return out;
+}
+
+}  // namespace sabo
