@@ -57,7 +57,13 @@ TEST_CASE("Case file: arrays of tables", "[case][simulate]") {
     const auto set = loadText(dir, kTwoFluids, {"fluid[1].material=mud"});
     CHECK(set.string("fluid[1].material") == "mud");
     CHECK_THROWS_WITH(loadText(dir, kTwoFluids, {"fluid[5].material=mud"}),
-                      Catch::Contains("no [[fluid]] element '5' (2 elements)"));
+                      Catch::Contains("no [[fluid]] element '5' (2 elements; index 2 adds one)"));
+    // One past the last element adds one, in the order the overrides come.
+    const auto added = loadText(dir, kTwoFluids, {"fluid[2].material=mud", "fluid[2].min=[4, 0, 0]", "fluid[2].max=[5, 0, 1]"});
+    CHECK(added.count("fluid") == 3);
+    CHECK(added.string("fluid[2].material") == "mud");
+    CHECK(added.numbers("fluid[2].velocity") == std::vector<double>{0, 0, 0});
+    CHECK(loadText(dir, kTwoFluids, {"rigid[0].name=tank", "rigid[0].type=open_tank"}).count("rigid") == 1);
 }
 
 TEST_CASE("Case file: errors inside arrays of tables name the element", "[case][simulate]") {

@@ -2,7 +2,7 @@
 // through `pipeline simulate` on the shipped case files data/validation/voellmy/, each at
 // L0 = h/4 and h/8 (--set simulate.particle_spacing): the law acts as a stress on the bed
 // area, so both resolutions must meet the reference.
-//   incline.toml: a layer h deep on a 30 degree bed; its speed against
+//   incline.toml: a layer h deep on a 35 degree bed; its speed against
 //     u(t) = u_t tanh(t / tau), u_t = sqrt(xi h (sin theta - mu cos theta)), tau = u_t / (g a),
 //     measured as the mean speed of the middle 30 % of the layer (by x), at the last
 //     snapshot (2 s, u = 0.993 u_t): within 5 % of u_t and of u(t).
@@ -12,80 +12,28 @@
 // DIR/v7_runout_L<n>.csv (n = h / L0), which scripts/v7-voellmy plots.
 #include <catch2/catch.hpp>
 
-#include <algorithm>
-#include <cstdlib>
 #include <fstream>
 #include <cmath>
 #include <fmt/format.h>
 #include <iostream>
-#include <numeric>
 
+#include "LayerMeasures.hpp"
 #include "PipelineRun.hpp"
 #include "TestSupport.hpp"
-#include "solver/io/Snapshot.hpp"
 
 using namespace sabo;
 using namespace sabo::test::run;
+using namespace sabo::test::layer;
 namespace fs = std::filesystem;
 
 namespace {
 
 constexpr double g = 9.81, mu = 0.2, h = 0.1;  // the case files' values
 
-std::vector<solver::io::Snapshot> snapshots(const fs::path& out) {
-    std::vector<solver::io::Snapshot> all;
-    for (int k = 0;; ++k) {
-        const fs::path f = out / "simulate/snapshots" / fmt::format("particles_{:06d}.h5", k);
-        if (!fs::exists(f)) break;
-        all.push_back(solver::io::readSnapshot(f));
-    }
-    return all;
-}
-
-// DIR/name when SABO_VALIDATION_OUT=DIR is set, else nothing is written.
-std::ofstream table(const std::string& name, const std::string& header) {
-    std::ofstream f;
-    if (const char* dir = std::getenv("SABO_VALIDATION_OUT")) {
-        f.open(fs::path(dir) / name);
-        f << header << "\n";
-    }
-    return f;
-}
-
-// The case run at L0 = h / layers into dir/L<layers>: its snapshots.
-std::vector<solver::io::Snapshot> runAt(const fs::path& file, const fs::path& dir, double layers) {
-    const fs::path out = dir / fmt::format("L{}", layers);
-    const std::vector<std::string> args = {"simulate", "--case", file.string(), "--out", out.string(), "--threads", "1",
-                                           "--set", fmt::format("simulate.particle_spacing={}", h / layers)};
-    const Run r = finish(start(args, out.string() + ".log"), out.string() + ".log", 600);
-    INFO(r.log);
-    REQUIRE(r.exitCode == 0);
-    auto all = snapshots(out);
-    REQUIRE(all.size() > 2);
-    return all;
-}
-
 double centreX(const solver::Particles& P) {
     double mx = 0, m = 0;
     for (std::size_t i = 0; i < P.size(); ++i) mx += P.m[i] * P.x[i].x(), m += P.m[i];
     return mx / m;
-}
-
-// The middle 30 % of the layer by x, where the thinning from its ends has not arrived: its mean x speed, and its depth (its particles'
-// volume over the length they span).
-struct Middle {
-    double speed, depth, length;
-};
-Middle middle(const solver::io::Snapshot& s) {
-    const solver::Particles& P = s.particles;
-    std::vector<std::size_t> order(P.size());
-    std::iota(order.begin(), order.end(), 0);
-    std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return P.x[a].x() < P.x[b].x(); });
-    double v = 0, volume = 0;
-    const std::size_t lo = 35 * order.size() / 100, hi = 65 * order.size() / 100;
-    for (std::size_t k = lo; k < hi; ++k) v += P.v[order[k]].x(), volume += s.volume[order[k]];
-    const double span = P.x[order[hi - 1]].x() - P.x[order[lo]].x();
-    return {v / double(hi - lo), volume / span, P.x[order.back()].x() - P.x[order.front()].x()};
 }
 
 }  // namespace
@@ -96,7 +44,7 @@ TEST_CASE("V7: Voellmy layer on an incline -- terminal speed at two resolutions"
     const double xi = 200.0, theta = 35.0 * M_PI / 180.0, a = std::sin(theta) - mu * std::cos(theta);
     const double ut = std::sqrt(xi * h * a), tau = ut / (g * a);
     for (const double layers : {4.0, 8.0}) {
-        const auto all = runAt(file, dir.path(), layers);
+        const auto all = runAt(file, dir / fmt::format("L{}", layers), h / layers);
         const auto& last = all.back();
         const Middle mid = middle(last);
         const double u = mid.speed, expected = ut * std::tanh(last.time / tau);
@@ -123,7 +71,7 @@ TEST_CASE("V7: Voellmy block on a flat plane -- runout at two resolutions", "[va
     const fs::path file = test::sourceDir() / "data/validation/voellmy/runout.toml";
     const double xi = 500.0, U0 = 4.0, s = xi * h / (2 * g) * std::log(1 + U0 * U0 / (mu * xi * h));
     for (const double layers : {4.0, 8.0}) {
-        const auto all = runAt(file, dir.path(), layers);
+        const auto all = runAt(file, dir / fmt::format("L{}", layers), h / layers);
         const double travel = centreX(all.back().particles) - centreX(all.front().particles);
         // du/dt = -A - B u^2: x(t) = ln(cos(phi0 - sqrt(A B) t) / cos(phi0)) / B until it stops.
         const double A = g * mu, B = g / (xi * h), phi0 = std::atan(U0 * std::sqrt(B / A));

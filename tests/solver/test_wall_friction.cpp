@@ -158,6 +158,29 @@ TEST_CASE("Velocity-weakening wall friction: a block at rest is held, a fast one
     CHECK(std::abs(slow.speed) < 0.1);
 }
 
+TEST_CASE("Pore-pressure Coulomb bed: a block slides at g (sin theta - mu (1 - lambda) cos theta), and stops as "
+          "the pore pressure relaxes",
+          "[friction]") {
+    // mu 0.6 > tan 20 deg, lambda0 2/3: mu (1 - lambda0) = 0.2 < tan theta, so it slides
+    // like the Coulomb block at mu 0.2.
+    solver::BasalLaw c = coulomb(0.6);
+    c.law = solver::BasalLawKind::PorePressureCoulomb;
+    c.pore_pressure_ratio = 2.0 / 3.0;
+    const Slide wet = slide(c);
+    const double expected = g * (std::sin(theta) - 0.2 * std::cos(theta));
+    std::cout << "pore-pressure Coulomb, lambda 2/3: acceleration " << wet.acceleration << " m/s2 against " << expected
+              << " (" << 100 * std::abs(wet.acceleration / expected - 1) << " %)\n";
+    CHECK(wet.acceleration == Approx(expected).epsilon(0.05));
+    // Relaxing over T = 0.1 s, mu (1 - lambda) rises past tan theta at t = 0.06 s: the block
+    // (launched at 0.2 m/s) stops within a few cm, where the wet bed would carry it 0.29 m.
+    c.pore_pressure_relaxation = 0.1;
+    const Slide drained = slide(c, 0.2);
+    std::cout << "pore-pressure Coulomb, relaxing over 0.1 s: travel " << drained.travel << " m, speed " << drained.speed
+              << " m/s at 0.5 s (stopped)\n";
+    CHECK(std::abs(drained.speed) < 0.05);  // at rest but for the elastic block's ringing (+-0.05 m/s)
+    CHECK(drained.travel < 0.08);
+}
+
 TEST_CASE("Velocity-weakening wall friction rejects mu_w above mu and a non-positive U_w", "[friction]") {
     solver::SolverConfig c;
     c.particle_spacing = 0.02;
