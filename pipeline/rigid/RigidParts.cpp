@@ -71,6 +71,11 @@ const ParamGroup<RigidSpec, solver::SolverConfig>& rigidParameters() {
                                  .doc = "MSH file written by build-terrain (e.g. ../runs/x/mesh/terrain.msh)."});
         const Key group = g.text("group", &S::group,
                                  {.defaultText = "(mesh: required)", .doc = "Physical group (part) of the mesh file to use."});
+        g.number("lifted_at", &S::liftedAt,
+                 {.unit = "s", .defaultText = "inf", .min = 0, .max = inf,
+                  .doc = "Time at which the grains stop touching the part: a gate lifted at once (a column collapse, "
+                         "docs/validation.md V10). Cases without [[fluid]] only (the fluid's walls keep every part); "
+                         "inf = never."});
         g.unique(name, "a rigid part of that name exists already");
 
         g.rule([=](const Check& c, S& r, const solver::SolverConfig& config) {
@@ -113,6 +118,7 @@ std::vector<RigidPart> readRigidParts(const CaseFile& cf, const solver::SolverCo
         r.key = fmt::format("{}[{}]", rigidParameters().array(), i);
         r.name = spec.name;
         r.type = spec.type;
+        r.liftedAt = spec.liftedAt;
         if (r.type == "open_tank" || r.type == "box") {
             Vec3 lo = spec.min, hi = spec.max;
             if (dim == 2) lo.y() = -L0, hi.y() = L0;  // plane walls span the particle plane y = 0

@@ -7,6 +7,7 @@
 // simulate.particle_spacing (that span's width and the cylinders' facet length).
 #include <filesystem>
 #include <functional>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -24,6 +25,7 @@ struct RigidPart {
     // inside a closed box or cylinder, outside an open tank); empty for meshes.
     std::function<bool(const solver::Vec3&)> forbidden;
     bool clipsBlocks = false;  // a drum: fluid and grain blocks keep only what lies inside it
+    double liftedAt = std::numeric_limits<double>::infinity();  // s: the grains stop seeing it (a gate)
 };
 
 // The two [simulate] keys the rigid geometry needs, simulate.dimension (a 2D run's plane
@@ -42,6 +44,7 @@ struct RigidSpec {
     std::string axis = "z";
     std::filesystem::path file;  // mesh
     std::string group;
+    double liftedAt = std::numeric_limits<double>::infinity();  // s
 };
 
 // [[rigid]]; its rules need the run's dimension (SolverConfig::dim).

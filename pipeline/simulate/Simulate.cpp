@@ -359,8 +359,26 @@ int simulate(const CaseFile& cf, const SimulateOptions& o) {
     SimulateProgress progress(solver.time(), sc.endTime, solver.stepCount(), isatty(fileno(stderr)) != 0);
     bool stopped = false;
     solver::StepInfo last{solver.stepCount(), solver.time(), 0.0, solver::StepCriterion::Cfl};
+    // Gates (rigid[].lifted_at): from that time on the grains no longer touch the part.
+    std::vector<std::pair<double, int>> gates;  // (time, DEM part)
+    if (hasGrains)
+        for (const auto& r : sc.rigids)
+            if (std::isfinite(r.liftedAt))
+                for (const auto& name : r.surface.partNames) {
+                    const auto& names = run->dem().partNames();
+                    gates.emplace_back(r.liftedAt, int(std::find(names.begin(), names.end(), name) - names.begin()));
+                }
+    auto liftDue = [&](double t) {
+        for (const auto& [at, part] : gates)
+            if (at <= t && !run->dem().lifted(part)) {
+                run->dem().liftPart(part);
+                spdlog::info("simulate: t = {:.4g} s: wall part '{}' lifted (the grains no longer touch it)", t,
+                             run->dem().partNames()[part]);
+            }
+    };
     try {
         while (solver.time() < sc.endTime) {
+            liftDue(solver.time());
             last = run->step();
             for (std::size_t k = 0; k < parts; ++k) {
                 impulse[k] += last.dt * solver.partForces()[k];

@@ -25,17 +25,22 @@ namespace {
 std::string text(const Vec3& v) { return fmt::format("[{}, {}, {}]", v.x(), v.y(), v.z()); }
 
 // Materials without c0 (it depends on the velocity scale, known once fluids and walls are).
-std::vector<solver::MaterialParams> readMaterials(const CaseFile& cf) {
+// A grains-only case (no [[fluid]]) may declare none: the fluid solver still wants one, which
+// no particle uses.
+std::vector<solver::MaterialParams> readMaterials(const CaseFile& cf, bool grainsOnly) {
     std::vector<solver::MaterialParams> out = materialParameters().readAll(cf);
+    if (out.empty() && grainsOnly) out.emplace_back();
     if (out.empty())
         throw InputError(cf.file().string() + ": no [[material]] table: simulate needs at least one material");
     return out;
 }
 
+// No [[fluid]] is allowed when the case has [[grains]] (a dry granular run, docs/validation.md V10).
 std::vector<FluidBlock> readFluids(const CaseFile& cf, const std::vector<solver::MaterialParams>& materials,
-                                   const solver::SolverConfig& c) {
-    if (fluidParameters().count(cf) == 0)
-        throw InputError(cf.file().string() + ": no [[fluid]] table: simulate needs at least one fluid block");
+                                   const solver::SolverConfig& c, bool hasGrains) {
+    if (fluidParameters().count(cf) == 0 && !hasGrains)
+        throw InputError(cf.file().string() + ": no [[fluid]] table: simulate needs at least one fluid block "
+                                              "(or [[grains]] for a dry granular run)");
     return fluidParameters().readAll(cf, FluidContext{materials, c});
 }
 
@@ -78,7 +83,13 @@ SimulationCase readSimulationCase(const CaseFile& cf, const SimulationInputs& in
     geometryParameters().read(cf, sc.config);
     numericsParameters().read(cf, sc.config);
     run.read(cf, sc, RunContext{terrain});
-    sc.materials = readMaterials(cf);
+    const bool grainsOnly = !terrain && fluidParameters().count(cf) == 0 && grainParameters().count(cf) > 0;
+    sc.materials = readMaterials(cf, grainsOnly);
+    const Key dtMax = numericsParameters().key(&solver::SolverConfig::dt_max);
+    if (grainsOnly && !cf.has(dtMax.name()))  // no particle sets a CFL step: the grains sub-cycle within this one
+        throw InputError(fmt::format("{}: {} is required in a case without [[fluid]]: with no fluid particle nothing "
+                                     "else bounds the step the grains sub-cycle within (e.g. the probe interval)",
+                                     cf.file().string(), dtMax.name()));
     const SeedingOptions seeding = terrain ? seedingParameters().from(cf) : SeedingOptions{};
     if (terrain) {
         readTerrainCase(cf, in, seeding, sc);
@@ -86,8 +97,12 @@ SimulationCase readSimulationCase(const CaseFile& cf, const SimulationInputs& in
         if (!in.scenario.empty() && !scenario(cf, in.scenario).removeStructures.empty())
             bad(cf, scenarioParameters().key(&ScenarioSpec::removeStructures).at(findScenario(cf, in.scenario)),
                 "[...]", "only terrain cases (with [terrain]) have structures to remove");
-        sc.fluids = readFluids(cf, sc.materials, sc.config);
+        sc.fluids = readFluids(cf, sc.materials, sc.config, grainsOnly);
         sc.rigids = readRigidParts(cf, sc.config);
+        for (std::size_t i = 0; i < sc.rigids.size(); ++i)
+            if (std::isfinite(sc.rigids[i].liftedAt) && !sc.fluids.empty())
+                bad(cf, rigidParameters().key(&RigidSpec::liftedAt).at(i), fmt::format("{}", sc.rigids[i].liftedAt),
+                    "inf in a case with [[fluid]]: only the grains can have a wall part lifted");
     }
     sc.grains = readGrainCase(cf, sc.config);
     if (terrain) addSedimentGrains(cf, seeding, sc);
@@ -154,6 +169,7 @@ SimulationCase readSimulationCase(const CaseFile& cf, const SimulationInputs& in
     sc.fingerprint += sc.grains.fingerprint;
     for (const auto& r : sc.rigids) {
         sc.fingerprint += fmt::format("{} '{}'={}:{} triangles", r.key, r.name, r.type, r.surface.triangles.size());
+        if (std::isfinite(r.liftedAt)) sc.fingerprint += fmt::format(":lifted_at={:.17g}", r.liftedAt);
         if (r.surface.spinning())
             sc.fingerprint += fmt::format(":spin={:.17g},{:.17g},{:.17g}", r.surface.spinOmega.x(),
                                           r.surface.spinOmega.y(), r.surface.spinOmega.z());

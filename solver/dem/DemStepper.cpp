@@ -43,6 +43,12 @@ void DemStepper::checkGrains(std::size_t from) const {
     }
 }
 
+void DemStepper::liftPart(int part) {
+    if (!ready_) throw std::logic_error("DemStepper::liftPart before initialize()");
+    partLifted_.at(std::size_t(part)) = 1;
+    forcesValid_ = false;  // the forces of the next sub-step must not hold the part's push
+}
+
 void DemStepper::initialize() {
     Grains& G = grains_;
     const std::size_t n = G.size();
@@ -50,6 +56,7 @@ void DemStepper::initialize() {
     setScales(G.maxRadius());
     partForce_.assign(walls_.partNames().size(), Vec3::Zero());
     partImpulse_.assign(walls_.partNames().size(), Vec3::Zero());
+    partLifted_.assign(walls_.partNames().size(), 0);
     history_.reset(n);
     wallHitPart_.assign(n * maxWallHits, -1);
     wallHitForce_.assign(n * maxWallHits, Vec3::Zero());
@@ -370,6 +377,7 @@ bool DemStepper::contactPass(double h) {
                 const double overlap = ri - hit.distance;
                 if (!(overlap > 0.0)) return;
                 const int part = walls_.part(w, hit.part);
+                if (partLifted_[part]) return;
                 ContactCoefficients c;
                 c.kn = wallStiffness(w, hit.triangle, i);
                 c.etan = dampingCoefficient(zw, G.m[i], c.kn);

@@ -68,6 +68,10 @@ public:
 
     // Checks the grains (radius, mass, material), builds walls and neighbour grid.
     void initialize();
+    // After initialize(): the grains no longer touch wall part `part` (a gate lifted at
+    // once, docs/validation.md V10); its springs lapse with the contacts. Between advances.
+    void liftPart(int part);
+    bool lifted(int part) const { return partLifted_.at(std::size_t(part)) != 0; }
     // After initialize(): takes in grains appended to grains() since (an inflow, a pour).
     // They start with no contact history; no grain may be larger than the largest at
     // initialize() (the walls are binned for that radius).
@@ -119,6 +123,7 @@ private:
     Grains grains_;
     WallSet walls_;
     std::vector<Vec3> partForce_, partImpulse_;
+    std::vector<char> partLifted_;  // per part: liftPart'ed
 
     CellGrid grid_;
     std::vector<std::uint32_t> neighbourStart_, neighbours_;  // Verlet lists (CSR), rebuilt with the grid

@@ -2,7 +2,9 @@
 // Runs the `pipeline` executable from a test: start() forks it with stdout and stderr in a
 // log file, finish() waits (killing it past a deadline, so a stalled run fails instead of
 // hanging the suite), simulate() is `pipeline simulate --case FILE --out DIR --threads 1`.
+#include <algorithm>
 #include <chrono>
+#include <cstdlib>
 #include <fcntl.h>
 #include <filesystem>
 #include <fstream>
@@ -14,7 +16,10 @@
 #include <unistd.h>
 #include <vector>
 
+#include <fmt/format.h>
+
 #include "TestSupport.hpp"
+#include "solver/io/GrainSnapshot.hpp"
 
 namespace sabo::test::run {
 
@@ -27,6 +32,29 @@ inline std::string readText(const fs::path& p) {
     return ss.str();
 }
 
+
+// The environment variable `name`, or `fallback` when unset (report runs set them).
+inline std::string env(const char* name, const std::string& fallback) {
+    const char* v = std::getenv(name);
+    return v ? std::string(v) : fallback;
+}
+
+// The q quantile of v (nearest rank).
+inline double quantile(std::vector<double> v, double q) {
+    std::sort(v.begin(), v.end());
+    return v[std::size_t(q * double(v.size() - 1) + 0.5)];
+}
+
+// Every grain snapshot of a `pipeline simulate` output (OUT/simulate), in time order.
+inline std::vector<solver::io::GrainSnapshot> grainSnapshots(const fs::path& simulateDir) {
+    std::vector<solver::io::GrainSnapshot> snaps;
+    for (int k = 0;; ++k) {
+        const fs::path f = simulateDir / "snapshots" / fmt::format("grains_{:06d}.h5", k);
+        if (!fs::exists(f)) break;
+        snaps.push_back(solver::io::readGrainSnapshot(f));
+    }
+    return snaps;
+}
 
 struct Run {
     int exitCode = -1;

@@ -30,14 +30,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::string env(const char* name, const std::string& fallback) {
-    const char* v = std::getenv(name);
-    return v ? std::string(v) : fallback;
-}
-double quantile(std::vector<double> v, double q) {
-    std::sort(v.begin(), v.end());
-    return v[std::size_t(q * double(v.size() - 1) + 0.5)];
-}
 
 struct Bed {
     double height, width, xMean, zMean;  // m
@@ -69,12 +61,7 @@ TEST_CASE("V6: rotating drum -- grain bed height and width", "[validation][V6]")
     INFO(r.log);
     REQUIRE(r.exitCode == 0);
 
-    std::vector<solver::io::GrainSnapshot> snaps;
-    for (int k = 0;; ++k) {
-        const fs::path f = dir / "out/simulate/snapshots" / fmt::format("grains_{:06d}.h5", k);
-        if (!fs::exists(f)) break;
-        snaps.push_back(solver::io::readGrainSnapshot(f));
-    }
+    const std::vector<solver::io::GrainSnapshot> snaps = grainSnapshots(dir / "out/simulate");
     REQUIRE(snaps.size() >= 3);
     const Bed start0 = bedOf(snaps.front().grains);
     const double tEnd = snaps.back().time;
