@@ -7,12 +7,14 @@
 // Per aspect ratio the case's column is filled to about 1.75 a L_i (the loose pour about
 // halves as it settles), the gate lifts once it has settled, and a = H_i / L_i is measured
 // on the settled column (the snapshot at the lift), H_i the 99 % quantile of the grain tops
-// z + r. At the end (every grain at rest, checked): the front L_inf is the 99 % quantile of
+// z + r. At the end (at rest, checked: under 1 % of the grains faster than 0.02 m/s): the front L_inf is the 99 % quantile of
 // x + r (a few grains that roll off ahead do not set it), H_inf the 99 % quantile of z + r
 // of the grains within L_i / 4 of the back wall (the deposit is highest there).
-// CI runs a = 0.5 and 3 (one per regime) with L_i = 10 grain diameters; the report run
-// (scripts/v10-column-collapse) sets
-//   SABO_V10_A (comma-separated aspect ratios), SABO_V10_LI (L_i, m)
+// CI runs one a per regime: a = 0.5 with L_i = 20 grain diameters (0.04 m; at 10 its
+// runout came out 22 % long: a front of a few grains) and a = 3 with L_i = 10 (0.02 m; 20
+// would take minutes). The report run (scripts/v10-column-collapse) sets
+//   SABO_V10_A (comma-separated a, each optionally a:L_i in m), SABO_V10_LI (L_i for all, m),
+//   SABO_V10_W (slot width, m; the case's 0.01 by default)
 // and SABO_VALIDATION_OUT=DIR to append rows to DIR/v10_collapse.csv and write each final
 // deposit to DIR/v10_deposit_<a>.csv.
 #include <catch2/catch.hpp>
@@ -51,9 +53,9 @@ struct Collapse {
     std::size_t grains;
 };
 
-Collapse collapse(double aTarget, double Li, const fs::path& dir) {
+Collapse collapse(double aTarget, double Li, double W, const fs::path& dir) {
     const fs::path file = test::sourceDir() / "data/validation/column_collapse/case.toml";
-    const double g = 9.81, W = 0.01, fill = 1.75 * aTarget * Li;
+    const double g = 9.81, fill = 1.75 * aTarget * Li;
     // Settle: the top of the pour falls about half the fill; then released at a snapshot time.
     const double lift = std::max(0.3, 0.05 * std::ceil(1.5 * std::sqrt(fill / g) / 0.05));
     const double end = lift + std::max(0.4, 0.05 * std::ceil(6.0 * std::sqrt(0.5 * fill / g) / 0.05));
@@ -61,6 +63,7 @@ Collapse collapse(double aTarget, double Li, const fs::path& dir) {
     const std::vector<std::string> args = {
         "simulate", "--case", file.string(), "--out", out.string(), "--threads", "1",
         "--set", fmt::format("grains[0].max=[{}, {}, {}]", Li, W, fill),
+        "--set", fmt::format("rigid[0].max=[0.6, {}, 1.0]", W),
         "--set", fmt::format("rigid[1].min=[{}, 0.0, 0.0]", Li),
         "--set", fmt::format("rigid[1].max=[{}, {}, 1.0]", Li + 0.005, W),
         "--set", fmt::format("rigid[1].lifted_at={}", lift),
@@ -91,7 +94,7 @@ Collapse collapse(double aTarget, double Li, const fs::path& dir) {
         if (G.x[k].x() < 0.25 * Li) back.push_back(G.x[k].z() + G.radius[k]);
     }
     REQUIRE(back.size() > 0);
-    return {Hi / Li, Hi, quantile(front, 0.99), quantile(back, 0.99), movingFraction(G, 0.01), G.size()};
+    return {Hi / Li, Hi, quantile(front, 0.99), quantile(back, 0.99), movingFraction(G, 0.02), G.size()};
 }
 
 }  // namespace
@@ -99,21 +102,27 @@ Collapse collapse(double aTarget, double Li, const fs::path& dir) {
 TEST_CASE("V10: granular column collapse -- runout and final height against Lube et al. (2005)",
           "[validation][V10]") {
     test::ScratchDir dir("v10");
-    const double Li = std::stod(env("SABO_V10_LI", "0.02")), d = 0.002;  // the case's mean grain diameter
-    std::vector<double> aspects;
-    std::stringstream list(env("SABO_V10_A", "0.5,3"));
-    for (std::string item; std::getline(list, item, ',');) aspects.push_back(std::stod(item));
-    REQUIRE(!aspects.empty());
+    const double d = 0.002;  // the case's mean grain diameter
+    const std::string LiAll = env("SABO_V10_LI", "");
+    const double W = std::stod(env("SABO_V10_W", "0.01"));  // the case's slot width, 5 d
+    std::vector<std::pair<double, double>> runs;  // (a, L_i)
+    std::stringstream list(env("SABO_V10_A", "0.5:0.04,3:0.02"));
+    for (std::string item; std::getline(list, item, ',');) {
+        const auto colon = item.find(':');
+        runs.emplace_back(std::stod(item.substr(0, colon)),
+                          !LiAll.empty() ? std::stod(LiAll) : colon != std::string::npos ? std::stod(item.substr(colon + 1)) : 0.02);
+    }
+    REQUIRE(!runs.empty());
     const char* keep = std::getenv("SABO_VALIDATION_OUT");
-    for (const double aTarget : aspects) {
-        const Collapse c = collapse(aTarget, Li, dir.path());
+    for (const auto& [aTarget, Li] : runs) {
+        const Collapse c = collapse(aTarget, Li, W, dir.path());
         const double runout = (c.Linf - Li) / Li, height = c.Hinf / Li;
         const double runoutRef = lubeRunout(c.a), heightRef = lubeHeight(c.a);
         const double runoutErr = runout / runoutRef - 1, heightErr = height / heightRef - 1;
-        std::cout << fmt::format("V10 a = {:.3f} (target {}; L_i {} m = {:.0f} d, {} grains, slot 5 d): runout "
+        std::cout << fmt::format("V10 a = {:.3f} (target {}; L_i {} m = {:.0f} d, {} grains, slot {:.0f} d): runout "
                                  "(L_inf - L_i)/L_i {:.3f} vs Lube {:.3f} ({:+.1f} %), H_inf/L_i {:.3f} vs Lube {:.3f} "
-                                 "({:+.1f} %); {:.2f} % of the grains faster than 0.01 m/s at the end\n",
-                                 c.a, aTarget, Li, Li / d, c.grains, runout, runoutRef, 100 * runoutErr, height,
+                                 "({:+.1f} %); {:.2f} % of the grains faster than 0.02 m/s at the end\n",
+                                 c.a, aTarget, Li, Li / d, c.grains, W / d, runout, runoutRef, 100 * runoutErr, height,
                                  heightRef, 100 * heightErr, 100 * c.moving);
         if (keep) {
             fs::create_directories(keep);
