@@ -626,3 +626,26 @@ TEST_CASE("simulate: water and grains leave a tilted plate through the outflow b
     CHECK(badPart.exitCode == 2);
     CHECK(badPart.log.find("simulate.outflow_part") != std::string::npos);
 }
+
+TEST_CASE("simulate: a case without fluid needs dt_max and only grains may have a gate lifted",
+          "[simulate]") {
+    test::ScratchDir dir("sim-dry");
+    const fs::path collapse = test::sourceDir() / "data/validation/column_collapse/case.toml";
+    std::string text = readText(collapse);
+    const auto at = text.find("dt_max =");
+    REQUIRE(at != std::string::npos);
+    text.erase(at, text.find('\n', at) - at);
+    const fs::path noStep = dir / "no_dt_max.toml";
+    std::ofstream(noStep) << text;
+    const Run r = simulate(noStep, dir / "a", {"--set", "simulate.end_time=0.01"});
+    INFO(r.log);
+    CHECK(r.exitCode == 2);
+    CHECK(r.log.find("simulate.dt_max is required in a case without [[fluid]]") != std::string::npos);
+
+    const Run wet = simulate(test::sourceDir() / "data/validation/rotating_drum/case.toml", dir / "b",
+                             {"--set", "rigid[0].lifted_at=0.1", "--set", "simulate.end_time=0.01"});
+    INFO(wet.log);
+    CHECK(wet.exitCode == 2);
+    CHECK(wet.log.find("rigid[0].lifted_at") != std::string::npos);
+    CHECK_FALSE(fs::exists(dir / "b/simulate"));
+}
