@@ -20,6 +20,7 @@
 #include <fstream>
 #include <iostream>
 
+#include "FrontCurve.hpp"
 #include "PipelineRun.hpp"
 #include "TestSupport.hpp"
 #include "solver/dem/Grains.hpp"
@@ -32,26 +33,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-struct Curve {
-    std::vector<double> T, Z;
-};
-Curve martinMoyce() {
-    std::ifstream in(test::sourceDir() / "data/validation/dambreak_martin_moyce/front_a2.25in.csv");
-    Curve c;
-    std::string line;
-    while (std::getline(in, line)) {
-        if (line.empty() || line[0] == '#' || line[0] == 'T') continue;
-        double t, z;
-        if (std::sscanf(line.c_str(), "%lf,%lf", &t, &z) == 2) c.T.push_back(t), c.Z.push_back(z);
-    }
-    return c;
-}
-double interpolate(const std::vector<double>& x, const std::vector<double>& y, double at) {
-    if (at <= x.front()) return y.front();
-    for (std::size_t k = 1; k < x.size(); ++k)
-        if (at <= x[k]) return y[k - 1] + (y[k] - y[k - 1]) * (at - x[k - 1]) / (x[k] - x[k - 1]);
-    return y.back();
-}
+test::Curve martinMoyce() { return test::readCurve("data/validation/dambreak_martin_moyce/front_a2.25in.csv"); }
 
 }  // namespace
 
@@ -68,7 +50,7 @@ TEST_CASE("V5: two-phase dam break -- water and grain fronts, grain concentratio
     REQUIRE(r.exitCode == 0);
     const fs::path out = dir / "out/simulate/snapshots";
     const double timeScale = std::sqrt(2.0 * 9.81 / a);
-    const Curve mm = martinMoyce();
+    const test::Curve mm = martinMoyce();
 
     std::ostringstream table;
     table << "time_s,water_front_m,grain_front_m,grain_concentration,martin_moyce_front_m\n";
@@ -104,7 +86,7 @@ TEST_CASE("V5: two-phase dam break -- water and grain fronts, grain concentratio
         const double C = solidVolume + fluidVolume > 0 ? solidVolume / (solidVolume + fluidVolume) : 0.0;
         const double T = s.time * timeScale;
         const bool inRange = T >= mm.T.front() && T <= mm.T.back();
-        const double ref = inRange ? a * interpolate(mm.T, mm.Z, T) : NAN;
+        const double ref = inRange ? a * test::interpolate(mm.T, mm.Z, T) : NAN;
         if (inRange) {
             rms += std::pow((water - ref) / ref, 2);
             ++compared;

@@ -1,12 +1,9 @@
 #pragma once
-// Shared pieces of the SPH validation tests: conservation sums, reference CSV reader and
-// a 2D dam-break setup (column a x n2 a against the left wall of an open box).
+// Shared pieces of the SPH tests: conservation sums and dam-break setups built in C++
+// (column a x n2 a against the left wall of an open box, 2D and 3D). The validation tests
+// run case files instead (tests/pipeline/test_v2_dambreak.cpp).
 #include <algorithm>
 #include <cmath>
-#include <fstream>
-#include <sstream>
-#include <stdexcept>
-#include <string>
 #include <vector>
 
 #include "TestSupport.hpp"
@@ -32,28 +29,6 @@ inline double kineticEnergy(const solver::Particles& p) {
     double s = 0;
     for (std::size_t i = 0; i < p.size(); ++i) s += 0.5 * p.m[i] * p.v[i].squaredNorm();
     return s;
-}
-
-struct Curve {
-    std::vector<double> T, Z;
-};
-// Reads "T,Z" CSV with '#' comments and a header line.
-inline Curve readCurve(const std::string& relPath) {
-    const auto path = sourceDir() / relPath;
-    std::ifstream in(path);
-    if (!in) throw std::runtime_error("cannot open " + path.string());
-    Curve c;
-    std::string line;
-    while (std::getline(in, line)) {
-        if (line.empty() || line[0] == '#' || line[0] == 'T') continue;
-        std::istringstream ss(line);
-        double t, z;
-        char comma;
-        ss >> t >> comma >> z;
-        c.T.push_back(t);
-        c.Z.push_back(z);
-    }
-    return c;
 }
 
 // 2D dam break: water column of width a and height n2*a at x in [0, a], box [0, length].
@@ -123,23 +98,5 @@ struct DamBreak3D {
     }
     double timeScale() const { return std::sqrt(2.0 * 9.81 / a); }
 };
-
-// RMS of the relative front error (Z_run - Z_exp)/Z_exp over the reference points with
-// T <= tMax; the run's front is interpolated linearly between its steps.
-inline double frontRmsError(const std::vector<double>& T, const std::vector<double>& Z, const Curve& ref, double tMax) {
-    double sum = 0;
-    int n = 0;
-    for (std::size_t k = 0; k < ref.T.size(); ++k) {
-        if (ref.T[k] > tMax) continue;
-        const auto it = std::lower_bound(T.begin(), T.end(), ref.T[k]);
-        if (it == T.end()) throw std::runtime_error("frontRmsError: the run ended before T = " + std::to_string(ref.T[k]));
-        const std::size_t j = std::size_t(it - T.begin());
-        const double z = j == 0 ? Z[0] : Z[j - 1] + (ref.T[k] - T[j - 1]) / (T[j] - T[j - 1]) * (Z[j] - Z[j - 1]);
-        const double e = (z - ref.Z[k]) / ref.Z[k];
-        sum += e * e;
-        ++n;
-    }
-    return std::sqrt(sum / n);
-}
 
 }  // namespace sabo::test
