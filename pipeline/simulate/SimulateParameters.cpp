@@ -282,6 +282,11 @@ const ParamGroup<FluidBlock, FluidContext>& fluidParameters() {
         const Key velocity = g.vector3("velocity", &S::velocity, {.unit = "m/s", .doc = "Initial velocity."});
         g.boolean("hydrostatic", &S::hydrostatic,
                   {.doc = "Start in hydrostatic balance below the box's top (its free surface) instead of at rho0."});
+        const Key shape = g.choice(
+            "shape", &S::shape, {"box", "cylinder"},
+            {.doc = "box: the whole box; cylinder (3D): the vertical cylinder inscribed in it, its axis through the "
+                    "centre of the box's x-y footprint, its diameter the smaller of the x and y extents (a slump "
+                    "test's column, docs/validation.md V8)."});
 
         g.rule([=](const Check& c, S& b, const FluidContext& ctx) {
             b.key = c.element();
@@ -298,6 +303,7 @@ const ParamGroup<FluidBlock, FluidContext>& fluidParameters() {
             if (dim == 2) {
                 b.lo.y() = b.hi.y() = 0.0;
                 if (b.velocity.y() != 0.0) c.fail(velocity, "the y component must be 0 in a 2D run");
+                if (b.shape == "cylinder") c.fail(shape, "cylinder", "needs a 3D run (simulate.dimension = 3)");
             }
             for (int k = 0; k < 3; ++k) {
                 if (dim == 2 && k == 1) continue;

@@ -202,8 +202,14 @@ solver::Solver buildSolver(const SimulationCase& sc, bool fillParticles) {
         const std::size_t first = P.size();
         solver::Particles fill;
         solver::fillBox(fill, b.lo, b.hi, L0, sc.config.dim, b.material, mat);
+        // A cylinder keeps the lattice points inside its radius: their cells then fill its
+        // cross-section's area to within the lattice's staircase.
+        const Vec3 axis = 0.5 * (b.lo + b.hi);
+        const double radius = 0.5 * std::min(b.hi.x() - b.lo.x(), b.hi.y() - b.lo.y());
+        auto inShape = [&](const Vec3& x) { return b.shape != "cylinder" || std::hypot(x.x() - axis.x(), x.y() - axis.y()) < radius; };
         for (std::size_t i = 0; i < fill.size(); ++i)  // drums take only what lies inside them
-            if (drums.keeps(fill.x[i], 0.5 * L0)) P.add(fill.x[i], fill.v[i], fill.m[i], fill.rho[i], fill.material[i]);
+            if (inShape(fill.x[i]) && drums.keeps(fill.x[i], 0.5 * L0))
+                P.add(fill.x[i], fill.v[i], fill.m[i], fill.rho[i], fill.material[i]);
         double top = -std::numeric_limits<double>::infinity();
         for (std::size_t i = first; i < P.size(); ++i) top = std::max(top, P.x[i].dot(up) + 0.5 * L0);
         for (std::size_t i = first; i < P.size(); ++i) P.v[i] = b.velocity;

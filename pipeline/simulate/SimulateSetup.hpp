@@ -30,6 +30,7 @@ struct FluidBlock {
     int material = 0;          // its index in SimulationCase::materials
     solver::Vec3 lo = solver::Vec3::Zero(), hi = solver::Vec3::Zero(), velocity = solver::Vec3::Zero();
     bool hydrostatic = true;
+    std::string shape = "box";  // or "cylinder": the vertical cylinder inscribed in the box
 };
 
 // Particles seeded by a terrain case (the source zone's slurry), local coordinates.

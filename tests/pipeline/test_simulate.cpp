@@ -626,3 +626,29 @@ TEST_CASE("simulate: water and grains leave a tilted plate through the outflow b
     CHECK(badPart.exitCode == 2);
     CHECK(badPart.log.find("simulate.outflow_part") != std::string::npos);
 }
+
+TEST_CASE("simulate: a cylindrical fluid block fills the cylinder inscribed in its box; 2D refuses it", "[simulate]") {
+    test::ScratchDir dir("sim-cylinder-block");
+    const fs::path slump = test::sourceDir() / "data/validation/slump/case.toml";
+    const double L0 = 0.01, R = 0.05, H = 0.1;
+    const Run r = simulate(slump, dir / "out",
+                           {"--set", fmt::format("simulate.particle_spacing={}", L0), "--set", "simulate.end_time=1e-4"});
+    INFO(r.log);
+    REQUIRE(r.exitCode == 0);
+    const auto s = solver::io::readSnapshot(dir / "out/simulate/snapshots/particles_000000.h5");
+    double rMax = 0, mass = 0;
+    for (std::size_t i = 0; i < s.particles.size(); ++i) {
+        rMax = std::max(rMax, std::hypot(s.particles.x[i].x(), s.particles.x[i].y()));
+        mass += s.particles.m[i];
+    }
+    // 10 layers of the 80 lattice points (of the 10 x 10 in the box) inside the radius.
+    CHECK(s.particles.size() == 800);
+    CHECK(rMax < R);
+    CHECK(mass == Approx(1000.0 * 3.141592653589793 * R * R * H).epsilon(0.03));  // 80 cells of L0^2 vs pi R^2: +1.9 %
+
+    const Run flat = simulate(caseFile("dambreak2d"), dir / "flat", {"--set", "fluid[0].shape=\"cylinder\""});
+    INFO(flat.log);
+    CHECK(flat.exitCode == 2);
+    CHECK(flat.log.find("fluid[0].shape") != std::string::npos);
+    CHECK(flat.log.find("3D") != std::string::npos);
+}
