@@ -102,9 +102,9 @@ TEST_CASE("V8: slump test against Pashias et al. (1996) at tau' = 0.05, 0.1, 0.2
             for (const auto& x : s.particles.x) prof << fmt::format("{:.5f},{:.5f}\n", std::hypot(x.x(), x.y()), x.z());
         }
         CHECK(atRest);
-        // The required 10 %. The MEPH paste meets it at tau' = 0.05 and misses it at 0.1
-        // (+17 %) and 0.2 (+111 %) at this resolution (docs/validation.md V8): those two are
-        // checked without failing the run, so the miss is printed, not hidden.
+        // The required 10 %. The MEPH paste meets it at tau' = 0.05 and misses it at 0.1 and
+        // 0.2 (docs/validation.md V8): those two are checked without failing the run, so the
+        // miss is printed, not hidden.
         if (material != "paste" || tau < 0.075)
             CHECK(std::abs(err) < 0.10);
         else
