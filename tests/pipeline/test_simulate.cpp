@@ -627,7 +627,7 @@ TEST_CASE("simulate: water and grains leave a tilted plate through the outflow b
     CHECK(badPart.log.find("simulate.outflow_part") != std::string::npos);
 }
 
-TEST_CASE("simulate: a cylindrical fluid block fills the cylinder inscribed in its box; 2D refuses it", "[simulate]") {
+TEST_CASE("simulate: a cylindrical fluid block fills the cylinder inscribed in its box, and 2D refuses it", "[simulate]") {
     test::ScratchDir dir("sim-cylinder-block");
     const fs::path slump = test::sourceDir() / "data/validation/slump/case.toml";
     const double L0 = 0.01, R = 0.05, H = 0.1;
