@@ -1,5 +1,5 @@
 // [[basal]] (docs/case-file.md, pipeline/simulate/BasalParameters.cpp) as a user meets it:
-// `pipeline simulate` on the shipped 2D dam break with --set. Bad law parameters exit 2 and
+// `pipeline simulate` on the shipped 2D dam break (no-slip tank) with --set. Bad law parameters exit 2 and
 // name the key and the value; a law reaches the run (a Coulomb tank floor slows the surge).
 #include <catch2/catch.hpp>
 
@@ -70,12 +70,14 @@ TEST_CASE("[[basal]]: the law reaches the run", "[case][basal]") {
         for (const auto& p : s.particles.x) x = std::max(x, p.x());
         return x;
     };
-    const double free = front("free", {});
+    // The shipped case's one entry (basal[0], no_slip on every part) changed by --set.
+    const double free = front("free", {"basal[0].law=\"free_slip\""});
     // The whole tank (its three parts by the rigid's name) with Coulomb mu 0.5.
     const double rough = front("coulomb", {"basal[0].law=\"coulomb\"", "basal[0].mu=0.5", "basal[0].parts=[\"tank\"]"});
-    // Only the end walls: the floor stays free slip and the surge runs as on a free-slip tank.
+    // Only the end walls; a second entry (no parts: the rest) keeps the floor free slip, and
+    // the surge runs as on a free-slip tank.
     const double walls = front("walls", {"basal[0].law=\"coulomb\"", "basal[0].mu=0.5",
-                                         "basal[0].parts=[\"tank.x-\", \"tank.x+\"]"});
+                                         "basal[0].parts=[\"tank.x-\", \"tank.x+\"]", "basal[1].law=\"free_slip\""});
     INFO("front at 0.1 s: free slip " << free << " m, Coulomb tank " << rough << " m, Coulomb end walls " << walls);
     CHECK(rough < free - 0.005);
     CHECK(walls == Approx(free).margin(0.002));
