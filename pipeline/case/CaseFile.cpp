@@ -102,12 +102,12 @@ void applyOverride(toml::table& root, const std::string& text, const std::string
         if (bracket != std::string::npos && part.back() == ']') {  // "fluid[1]": an element of [[fluid]]
             const std::string name = part.substr(0, bracket);
             const std::string index = part.substr(bracket + 1, part.size() - bracket - 2);
-            if (!t->contains(name)) t->insert(name, toml::array{});
-            toml::array* arr = (*t)[name].as_array();
             const bool digits = !index.empty() && std::all_of(index.begin(), index.end(), [](char c) { return std::isdigit(static_cast<unsigned char>(c)); });
             const std::size_t i = digits ? std::stoul(index) : 0;
             // One past the last element adds one: a run can be given a [[basal]] law, say,
             // that its case file does not have.
+            if (digits && i == 0 && !t->contains(name)) t->insert(name, toml::array{});
+            toml::array* arr = t->contains(name) ? (*t)[name].as_array() : nullptr;
             if (digits && arr && i == arr->size()) arr->push_back(toml::table{});
             if (!digits || !arr || i >= arr->size() || !(*arr)[i].is_table())
                 throw InputError(fmt::format("{}: --set {}: the file has no [[{}]] element '{}' ({} elements; "

@@ -71,23 +71,29 @@ const ParamGroup<BasalSpec>& basalParameters() {
 
         g.rule([=](const Check& c, S& s) {
             const BasalLawKind k = s.law.law;
-            const std::string why = fmt::format("law = \"{}\" needs it", c.chosen(law));
-            auto only = [&](const Key& key, bool allowed, const char* laws) {
-                if (!allowed && c.has(key))
-                    c.fail(key, fmt::format("applies to law = {} only (this entry's law is \"{}\")", laws, c.chosen(law)));
-            };
             const bool coulomb = k == BasalLawKind::Coulomb, voellmy = k == BasalLawKind::Voellmy,
                        pore = k == BasalLawKind::PorePressureCoulomb;
-            if (coulomb || voellmy || pore) c.require(mu, why);
-            else only(mu, false, "\"coulomb\", \"voellmy\" or \"pore_pressure_coulomb\"");
-            only(weakened, coulomb, "\"coulomb\"");
-            only(speed, coulomb, "\"coulomb\"");
-            if (voellmy) c.require(xi, why);
-            else only(xi, false, "\"voellmy\"");
-            only(cohesion, voellmy, "\"voellmy\"");
-            if (pore) c.require(ratio, why);
-            else only(ratio, false, "\"pore_pressure_coulomb\"");
-            only(relaxation, pore, "\"pore_pressure_coulomb\"");
+            // Each parameter: whether this entry's law uses it, whether it must then be given,
+            // and the laws that use it (for the message).
+            const struct {
+                Key key;
+                bool used, required;
+                const char* laws;
+            } uses[] = {
+                {mu, coulomb || voellmy || pore, true, "\"coulomb\", \"voellmy\" or \"pore_pressure_coulomb\""},
+                {weakened, coulomb, false, "\"coulomb\""},
+                {speed, coulomb, false, "\"coulomb\""},
+                {xi, voellmy, true, "\"voellmy\""},
+                {cohesion, voellmy, false, "\"voellmy\""},
+                {ratio, pore, true, "\"pore_pressure_coulomb\""},
+                {relaxation, pore, false, "\"pore_pressure_coulomb\""},
+            };
+            for (const auto& u : uses) {
+                if (u.used && u.required) c.require(u.key, fmt::format("law = \"{}\" needs it", c.chosen(law)));
+                if (!u.used && c.has(u.key))
+                    c.fail(u.key, fmt::format("applies to law = {} only (this entry's law is \"{}\")", u.laws,
+                                              c.chosen(law)));
+            }
             if (!(s.law.mu_weakened <= s.law.mu))
                 c.fail(weakened, fmt::format("must be at most {} ({}): weakening lowers mu from its value at rest",
                                              c.name(mu), s.law.mu));

@@ -27,11 +27,7 @@ void FluidWalls::prepare(std::size_t n, const ContactParams& c) {
         throw InputError(fmt::format("solver: {} basal laws for {} wall parts (give one per part, or none)",
                                      c.basal_by_part.size(), parts));
     partLaw_.clear();
-    partNoSlip_.clear();
-    for (std::size_t k = 0; k < parts; ++k) {
-        partLaw_.push_back(c.basalLaw(k));
-        partNoSlip_.push_back(partLaw_.back().noSlip() ? 1 : 0);
-    }
+    for (std::size_t k = 0; k < parts; ++k) partLaw_.push_back(c.basalLaw(k));
     anyNoSlip_ = std::any_of(partLaw_.begin(), partLaw_.end(), [](const BasalLaw& b) { return b.noSlip(); });
     anyResists_ = std::any_of(partLaw_.begin(), partLaw_.end(), [](const BasalLaw& b) { return b.resists(); });
     anySpin_ = walls_.anySpinning();

@@ -80,7 +80,7 @@ public:
         int k = 0;
         while (!((mask >> k) & 1u)) ++k;
         const Hit& h = hits_[i * maxHits + k];
-        return partNoSlip_[walls_.part(h.wall, h.hit.part)] != 0;
+        return partLaw_[walls_.part(h.wall, h.hit.part)].noSlip();
     }
     // The force on i from behind each of its hits (maxHits slots): Solver::pairForcesAndGravity
     // writes the mirror images' share, contact() adds the penalty and friction.
@@ -127,7 +127,6 @@ private:
     std::vector<Hit> hits_;                     // maxHits slots per particle
     std::vector<std::uint8_t> hitCount_;
     std::vector<BasalLaw> partLaw_;   // per global part (prepare)
-    std::vector<std::uint8_t> partNoSlip_;
     bool anyNoSlip_ = false, anyResists_ = false;
     double support_ = 0.0;            // 2h: the reach of the hits, the bed area shares' support
     bool anySpin_ = false;            // a wall spins: wallVelocity_ is filled
