@@ -46,14 +46,11 @@ inline double interpolate(const std::vector<double>& x, const std::vector<double
     return y.back();
 }
 
-// The surge front of every snapshot of a run (out/simulate/snapshots): the furthest
-// particle's edge, (x_max + L0/2)/a, against T = t sqrt(2 g / a).
-inline Curve frontOfRun(const std::filesystem::path& out, double a, double L0) {
+// The surge front of each snapshot of a run: the furthest particle's edge, (x_max + L0/2)/a,
+// against T = t sqrt(2 g / a).
+inline Curve frontOf(const std::vector<solver::io::Snapshot>& snaps, double a, double L0) {
     Curve f;
-    for (int k = 0;; ++k) {
-        const auto file = out / "simulate/snapshots" / fmt::format("particles_{:06d}.h5", k);
-        if (!std::filesystem::exists(file)) break;
-        const auto s = solver::io::readSnapshot(file);
+    for (const auto& s : snaps) {
         double xmax = -1e300;
         for (const auto& x : s.particles.x) xmax = std::max(xmax, x.x());
         f.T.push_back(s.time * std::sqrt(2.0 * 9.81 / a));

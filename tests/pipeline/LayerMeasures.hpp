@@ -20,17 +20,6 @@ namespace sabo::test::layer {
 
 namespace fs = std::filesystem;
 
-// Every particle snapshot of the run in `out`, in order.
-inline std::vector<solver::io::Snapshot> snapshots(const fs::path& out) {
-    std::vector<solver::io::Snapshot> all;
-    for (int k = 0;; ++k) {
-        const fs::path f = out / "simulate/snapshots" / fmt::format("particles_{:06d}.h5", k);
-        if (!fs::exists(f)) break;
-        all.push_back(solver::io::readSnapshot(f));
-    }
-    return all;
-}
-
 // The case run at particle spacing L0 into `out`, --threads 1: its snapshots.
 inline std::vector<solver::io::Snapshot> runAt(const fs::path& file, const fs::path& out, double L0) {
     const std::vector<std::string> args = {"simulate", "--case", file.string(), "--out", out.string(), "--threads", "1",
@@ -38,7 +27,7 @@ inline std::vector<solver::io::Snapshot> runAt(const fs::path& file, const fs::p
     const run::Run r = run::finish(run::start(args, out.string() + ".log"), out.string() + ".log", 600);
     INFO(r.log);
     REQUIRE(r.exitCode == 0);
-    auto all = snapshots(out);
+    auto all = run::particleSnapshots(out / "simulate");
     REQUIRE(all.size() > 2);
     return all;
 }

@@ -20,6 +20,7 @@
 
 #include "TestSupport.hpp"
 #include "solver/io/GrainSnapshot.hpp"
+#include "solver/io/Snapshot.hpp"
 
 namespace sabo::test::run {
 
@@ -45,15 +46,23 @@ inline double quantile(std::vector<double> v, double q) {
     return v[std::size_t(q * double(v.size() - 1) + 0.5)];
 }
 
-// Every grain snapshot of a `pipeline simulate` output (OUT/simulate), in time order.
-inline std::vector<solver::io::GrainSnapshot> grainSnapshots(const fs::path& simulateDir) {
-    std::vector<solver::io::GrainSnapshot> snaps;
+// Every snapshot OUT/simulate/snapshots/<prefix>_NNNNNN.h5 of a `pipeline simulate` output
+// (simulateDir = OUT/simulate), in time order, each read by `read`.
+template <class Read>
+auto snapshotSeries(const fs::path& simulateDir, const char* prefix, Read read) {
+    std::vector<decltype(read(fs::path{}))> snaps;
     for (int k = 0;; ++k) {
-        const fs::path f = simulateDir / "snapshots" / fmt::format("grains_{:06d}.h5", k);
+        const fs::path f = simulateDir / "snapshots" / fmt::format("{}_{:06d}.h5", prefix, k);
         if (!fs::exists(f)) break;
-        snaps.push_back(solver::io::readGrainSnapshot(f));
+        snaps.push_back(read(f));
     }
     return snaps;
+}
+inline std::vector<solver::io::Snapshot> particleSnapshots(const fs::path& simulateDir) {
+    return snapshotSeries(simulateDir, "particles", [](const fs::path& f) { return solver::io::readSnapshot(f); });
+}
+inline std::vector<solver::io::GrainSnapshot> grainSnapshots(const fs::path& simulateDir) {
+    return snapshotSeries(simulateDir, "grains", [](const fs::path& f) { return solver::io::readGrainSnapshot(f); });
 }
 
 struct Run {

@@ -60,15 +60,6 @@ remove_structures = ["chek_dam"]
 
 nlohmann::json readJson(const fs::path& p) { return nlohmann::json::parse(std::ifstream(p)); }
 
-std::vector<solver::io::Snapshot> snapshots(const fs::path& dir) {
-    std::vector<fs::path> files;
-    for (const auto& e : fs::directory_iterator(dir / "snapshots")) files.push_back(e.path());
-    std::sort(files.begin(), files.end());
-    std::vector<solver::io::Snapshot> out;
-    for (const auto& f : files) out.push_back(solver::io::readSnapshot(f));
-    return out;
-}
-
 solver::Vec3 centreOfMass(const solver::Particles& p) {
     solver::Vec3 s = solver::Vec3::Zero();
     double m = 0;
@@ -146,7 +137,7 @@ TEST_CASE("simulate runs the slurry of a terrain case over build-terrain's walls
     const TerrainCase tc = loadTerrainCase(out, o);
     const solver::RigidSurface terrain(meshPart(tc.walls, tc.walls.partIndex("terrain"), "terrain", "test"), 4.0);
 
-    const auto snaps = snapshots(run);
+    const auto snaps = test::run::particleSnapshots(run);
     REQUIRE(snaps.size() >= 5);  // t = 0, 0.5, ..., 2
     const std::size_t n = snaps.front().particles.size();
     CHECK(n == tc.slurry.positions.size());

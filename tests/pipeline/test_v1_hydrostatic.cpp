@@ -46,12 +46,7 @@ TEST_CASE("V1 hydrostatic column: pressure within 2% of rho g z", "[validation][
     INFO(r.log);
     REQUIRE(r.exitCode == 0);
 
-    std::vector<solver::io::Snapshot> snaps;
-    for (int k = 0;; ++k) {
-        const auto file = dir / "run/simulate/snapshots" / fmt::format("particles_{:06d}.h5", k);
-        if (!fs::exists(file)) break;
-        snaps.push_back(solver::io::readSnapshot(file));
-    }
+    const std::vector<solver::io::Snapshot> snaps = particleSnapshots(dir / "run/simulate");
     REQUIRE(snaps.size() >= 2);
     auto massOf = [](const solver::Particles& P) {
         double m = 0;

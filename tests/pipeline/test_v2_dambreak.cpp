@@ -26,6 +26,7 @@ namespace {
 constexpr double inch = 0.0254, g = 9.81, tMax = 3.0;
 
 struct FrontRun {
+    std::vector<solver::io::Snapshot> snapshots;
     test::Curve front;
     std::size_t particles = 0;
 };
@@ -42,8 +43,11 @@ FrontRun runFront(const test::ScratchDir& dir, const std::string& name, const st
     const Run r = simulate(test::sourceDir() / file, dir / name, sets);
     INFO(r.log);
     REQUIRE(r.exitCode == 0);
-    FrontRun f{test::frontOfRun(dir / name, a, L0), 0};
-    f.particles = solver::io::readSnapshot(dir / name / "simulate/snapshots/particles_000000.h5").particles.size();
+    FrontRun f;
+    f.snapshots = particleSnapshots(dir / name / "simulate");
+    REQUIRE(!f.snapshots.empty());
+    f.front = test::frontOf(f.snapshots, a, L0);
+    f.particles = f.snapshots.front().particles.size();
     return f;
 }
 
@@ -105,10 +109,7 @@ TEST_CASE("V2 3D dam break front against Martin & Moyce and Koshizuka & Oka", "[
     // Mass kept and every particle inside the tank [0, 4a] x [0, a/2] x [0, ...) at every snapshot.
     double mass0 = -1, mass = 0;
     bool escaped = false;
-    for (int k = 0;; ++k) {
-        const auto file = dir / "run/simulate/snapshots" / fmt::format("particles_{:06d}.h5", k);
-        if (!fs::exists(file)) break;
-        const auto s = solver::io::readSnapshot(file);
+    for (const auto& s : f.snapshots) {
         mass = 0;
         for (std::size_t i = 0; i < s.particles.size(); ++i) {
             const auto& x = s.particles.x[i];
