@@ -8,6 +8,7 @@
 #include "solver/Step.hpp"
 #include "solver/core/Validate.hpp"
 #include "solver/coupling/DragLaw.hpp"
+#include "solver/coupling/FluidFraction.hpp"
 #include "core/Error.hpp"
 
 namespace sabo::solver {
@@ -22,6 +23,17 @@ void CouplingParams::validate(const std::string& where) const {
 CoupledSolver::CoupledSolver(Solver sph, dem::DemStepper dem, CouplingParams params)
     : sph_(std::move(sph)), dem_(std::move(dem)), params_(std::move(params)) {
     params_.validate();
+    if (locallyAveraged()) {
+        // delta-SPH diffuses rho, here the apparent density, whose jumps at a bed's edge are real.
+        if (sph_.config().delta_sph > 0.0)
+            throw InputError(fmt::format("coupling.model = \"locally_averaged\": simulate.delta_sph = {} is not "
+                                         "supported with it (density diffusion would smooth the apparent density "
+                                         "eps rho_f across a bed's edge); set it to 0 or use \"drag_buoyancy\"",
+                                         sph_.config().delta_sph));
+        params_.forces.stress = true;
+        params_.sampling.stress_divergence = true;
+        params_.sampling.porosity_from_fluid = true;
+    }
     for (const auto& m : sph_.materials()) muOfMaterial_.push_back(m.mu);
 }
 
@@ -60,6 +72,10 @@ void CoupledSolver::prepare(const dem::DemState* resumeFrom) {
                       : rMax > 0.0                   ? 1.5 * 2.0 * rMax
                                                      : sph_.kernel().h();
     kernel_ = std::make_unique<Kernel>(sph_.config().kernel, sph_.config().dim, hc);
+    if (locallyAveraged()) {
+        sph_.setWallReach(kernel_->support());  // the grains' images in the fluid fraction
+        sph_.setPorous(true);
+    }
     noParts_.assign(sph_.partNames().size(), Vec3::Zero());
     ready_ = true;
 }
@@ -68,6 +84,20 @@ void CoupledSolver::initialize() {
     if (outflow_) requireInside(*outflow_, dem_.grains().x, dem_.grains().id, "grain", "move the grains inside the model");
     prepare(nullptr);
     sph_.initialize();
+    if (locallyAveraged() && dem_.grains().size() > 0) {
+        // The slurry fills the pores only: a particle seeded among grains keeps its volume and
+        // intrinsic density, its mass and apparent density become eps times theirs; then the
+        // fluid's rates again, with those masses (the fraction needs the wall search of the
+        // first initialize).
+        Particles& P = sph_.particles();
+        grainGrid_.build(dem_.grains().x, kernel_->support());
+        updateFluidFraction();
+        for (std::size_t a = 0; a < P.size(); ++a) {
+            P.m[a] *= P.eps[a];
+            P.rho[a] *= P.eps[a];
+        }
+        sph_.initialize();
+    }
     removeGrainOutflow();
     grainFluidForces();  // the coupling forces at t = 0
 }
@@ -107,13 +137,18 @@ void CoupledSolver::grainFluidForces() {
     dem::Grains& G = dem_.grains();
     if (!hadGrains()) return;
     const double t1 = omp_get_wtime();
+    Particles& P = sph_.particles();
     if (G.size() == 0) {  // all have left: nothing to couple, no drag limit
         stepCap_ = std::numeric_limits<double>::infinity();
         sph_.setStepCap(stepCap_);
+        if (locallyAveraged()) {
+            P.eps.assign(P.size(), 1.0);
+            sph_.refreshEquationOfState();
+        }
         return;
     }
-    Particles& P = sph_.particles();
     grainGrid_.build(G.x, kernel_->support());
+    updateFluidFraction();  // the grains' new positions: for the grains' porosity and the next EOS
     pairs_.build(P.x, sph_.cellGrid(), G.x, *kernel_, true);
     grainPairs_.build(G.x, grainGrid_, G.x, *kernel_, false);
     coupling::sampleFluidAtGrains(P, pairs_, G, grainPairs_, *kernel_, muOfMaterial_, params_.sampling, sampled_,
@@ -127,6 +162,18 @@ void CoupledSolver::grainFluidForces() {
     times_.coupling += omp_get_wtime() - t1;
 }
 
+void CoupledSolver::updateFluidFraction() {
+    if (!locallyAveraged()) return;
+    Particles& P = sph_.particles();
+    const Solver& fluid = sph_;
+    coupling::fluidFraction<Solver::maxWallPlanes>(
+        P.x, [&](std::size_t a, mirror_wall::Plane* planes) { return fluid.wallPlanes(a, planes); }, dem_.grains(),
+        grainGrid_, *kernel_, params_.sampling.porosity_min, P.eps);
+    // The pressure at the new fraction: what the grains sample next, and what a resume, which
+    // recomputes it from rho and eps, finds (bit for bit).
+    sph_.refreshEquationOfState();
+}
+
 // The drag is held constant over an advance (explicit in the slip): stable for dt < 2 tau
 // with tau = m / (dF_d/d|u-v|) ~ m / (beta V / (1 - eps)); 0.2 tau keeps it accurate.
 double CoupledSolver::dragRelaxationCap() const {
@@ -138,7 +185,7 @@ double CoupledSolver::dragRelaxationCap() const {
     for (std::int64_t k = 0; k < n; ++k) {
         if (!(sampled_.shepard[k] > 0.0)) continue;
         const coupling::DragInput in{sampled_.porosity[k], 2.0 * G.radius[k], params_.forces.sphericity,
-                                     sampled_.rho[k], sampled_.mu[k]};
+                                     sampled_.rho[k], sampled_.mu[k], params_.forces.correlation};
         const double slip = (sampled_.velocity[k] - G.v[k]).norm();
         const double K = coupling::dragCoefficientPerSolidFraction(in, slip) * dem::sphereVolume(G.radius[k]);
         if (K > 0.0) tauMin = std::min(tauMin, G.m[k] / K);

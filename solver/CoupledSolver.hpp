@@ -11,7 +11,12 @@
 //      grain-fluid pairs found once (KernelPairs) for this and the reaction;
 //   3. get drag + buoyancy (GrainFluidForces; held in Grains::fExt for the next advance), and
 //      the fluid gets the equal and opposite reaction in its accelerations before its
-//      closing half kick (2 and 3: grainFluidForces).
+//      closing half kick (2 and 3: grainFluidForces);
+//   with the locally averaged model, before 2: the fluid's volume fraction at its particles
+//   from the grains' new positions (updateFluidFraction), which the grains' porosity and the
+//   next step's EOS read: the EOS's lags the fluid's drift by one step (v dt, a small
+//   fraction of h_c), and a checkpoint carries it (Particles::eps), so a resume continues
+//   bit for bit.
 // With a constant dt the fluid receives exactly minus the grains' coupling impulse (half
 // kick of this step + half kick of the next = one advance under fExt); with a varying dt
 // they differ by (dt_n - dt_{n+1})/2 F per step.
@@ -35,12 +40,22 @@
 
 namespace sabo::solver {
 
+// How the fluid sees the grains (docs/physics.md 4 and 4b).
+//   DragBuoyancy: the fluid equations as without grains; the grains get drag and buoyancy, the
+//     fluid their reaction (the slurry also fills the grains' volume).
+//   LocallyAveraged: the fluid carries its volume fraction eps (FluidFraction.hpp): its density
+//     is the apparent eps rho_f, the EOS reads the intrinsic one, a grain also gets V div s, and
+//     a fluid particle seeded among grains carries eps times its mass (the slurry fills the
+//     pores only). For h_c >= ~2 d and 0.5 <= eps <= 1.
+enum class CouplingModel { DragBuoyancy, LocallyAveraged };
+
 struct CouplingParams {
+    CouplingModel model = CouplingModel::DragBuoyancy;
     // h_c, m, >= 0; 0: 1.5 x the largest grain diameter. The porosity sum counts the grain
     // itself, so a lone grain sees eps = 1 - d^3 / (6 h_c^3): h_c >= 1.5 d keeps eps >= 0.95.
     double smoothing_length = 0.0;
     coupling::GrainFluidParams forces;   // sphericity; drag, buoyancy, reaction switches
-    coupling::SamplingParams sampling;   // porosity clip, pressure-gradient form
+    coupling::SamplingParams sampling;   // porosity clip (of the grains' and the fluid's eps), pressure-gradient form
     void validate(const std::string& where = "coupling") const;
 };
 
@@ -109,6 +124,10 @@ private:
     // Samples the fluid at the grains; drag + buoyancy on them (Grains::fExt), the reaction
     // in the fluid's accelerations; the drag's step cap for the next dt.
     void grainFluidForces();
+    // The locally averaged model: Particles::eps from the grains on grainGrid_ (built on their
+    // current positions); 1 once every grain has left. Nothing with the other model.
+    void updateFluidFraction();
+    bool locallyAveraged() const { return params_.model == CouplingModel::LocallyAveraged; }
     double dragRelaxationCap() const;
 
     Solver sph_;

@@ -66,8 +66,13 @@ std::vector<double> Solver::particleVolumes() const { return volumesAt(particles
 
 void Solver::prepare(bool resuming) {
     const std::size_t n = particles_.size();
+    if (particles_.eps.empty()) particles_.eps.assign(n, 1.0);  // arrays filled field by field: no grains
+    if (particles_.eps.size() != n)
+        throw std::logic_error(fmt::format("Solver: {} fluid fractions for {} particles", particles_.eps.size(), n));
     for (std::size_t i = 0; i < n; ++i) {
         const int mat = particles_.material[i];
+        if (!(particles_.eps[i] > 0.0 && particles_.eps[i] <= 1.0))
+            throw InputError(fmt::format("particle {}: fluid fraction {} outside (0, 1]", i, particles_.eps[i]));
         if (mat < 0 || mat >= static_cast<int>(materials_.size()))
             throw InputError(fmt::format("particle {}: material index {} out of range (have {} materials)", i, mat,
                                          materials_.size()));
@@ -95,6 +100,10 @@ void Solver::prepare(bool resuming) {
 
 void Solver::sizeScratch(std::size_t n) {
     pOverRho2_.resize(n);
+    if (porous_) {
+        pOverRho_.resize(n);
+        invRho_.resize(n);
+    }
     rhoPair_.resize(n);
     soundSpeed_.resize(n);
     sOverRho2_.resize(n);
@@ -187,7 +196,9 @@ void Solver::kick(double dt, double driftDt) {
     state_.wallImpulse += dt * f;
 }
 
-void Solver::findWallHits() { walls_.findHits(particles_, kernel_.support(), config_.dim); }
+void Solver::findWallHits() {
+    walls_.findHits(particles_, std::max(kernel_.support(), wallReach_), config_.dim);
+}
 
 void Solver::updateNeighbours() {
     const double cell = 0.5 * kernel_.support();  // 5^3 cells around a particle
@@ -270,9 +281,14 @@ void Solver::updatePressure(std::size_t i) {
     const MaterialParams& mat = materials_[P.material[i]];
     // At the pair density: the same pressure (p = p_cut below rho_cut either way), and the
     // liquid's sound speed for the artificial viscosity and the step (DensityFloor.hpp).
-    P.p[i] = murnaghan::pressure(rhoPair_[i], mat);
-    soundSpeed_[i] = murnaghan::soundSpeed(rhoPair_[i], mat);
+    const double intrinsic = rhoPair_[i] / P.eps[i];
+    P.p[i] = murnaghan::pressure(intrinsic, mat);
+    soundSpeed_[i] = murnaghan::soundSpeed(intrinsic, mat);
     pOverRho2_[i] = P.p[i] / (rhoPair_[i] * rhoPair_[i]);
+    if (porous_) {
+        invRho_[i] = 1.0 / rhoPair_[i];
+        pOverRho_[i] = P.p[i] * invRho_[i];
+    }
 }
 
 // Density is a configuration variable, advanced with the positions (Monaghan 2005,
@@ -309,6 +325,7 @@ void Solver::sumFluidKinematics(std::size_t i, Mat3& L, double& drho) const {
     drho = d;
 }
 
+template <bool Porous>
 Vec3 Solver::sumFluidMomentum(std::size_t i) const {
     const Particles& P = particles_;
     const NeighbourList nb = listedNeighbours(i);
@@ -318,6 +335,8 @@ Vec3 Solver::sumFluidMomentum(std::size_t i) const {
     const Xyz xi = xyz(P.x[i]), vi = xyz(P.v[i]);
     const double h = kernel_.h(), alpha = config_.av_alpha, beta = config_.av_beta;
     const double rhoi = rhoPair_[i], ci = soundSpeed_[i], pri = pOverRho2_[i];
+    const double *pOverRho = Porous ? pOverRho_.data() : nullptr, *invRho = Porous ? invRho_.data() : nullptr;
+    const double pOverRhoI = Porous ? pOverRho_[i] : 0.0, invRhoI = Porous ? invRho_[i] : 0.0;
     const Sym3 sri = sOverRho2_[i];
     double ax = 0, ay = 0, az = 0;
 #pragma omp simd reduction(+ : ax, ay, az)
@@ -327,7 +346,9 @@ Vec3 Solver::sumFluidMomentum(std::size_t i) const {
         const double rhoj = rho[j];
         const double pi = artificial_viscosity::pi(vij.dot(xij), xij.dot(xij), h, ci, c[j], rhoi, rhoj, alpha, beta);
         const Sym3 srj{sr[j].xx, sr[j].yy, sr[j].zz, sr[j].xy, sr[j].xz, sr[j].yz};  // by component: vectorises
-        const Xyz a = momentum::pair(m[j], pri, pr[j], sri, srj, pi, gW);
+        // Porous: the pressure pair as (p_i + p_j) / (rho_i rho_j) (pressureForm in Solver.hpp).
+        const double pri_j = Porous ? pOverRhoI * invRho[j] : pri, prj_i = Porous ? pOverRho[j] * invRhoI : pr[j];
+        const Xyz a = momentum::pair(m[j], pri_j, prj_i, sri, srj, pi, gW);
         ax += a.x, ay += a.y, az += a.z;
     }
     return {ax, ay, az};
@@ -370,7 +391,7 @@ void Solver::sumImageKinematics(std::size_t i, const mirror_wall::PlaneSet<NP>& 
     drho += d;
 }
 
-template <int NP>
+template <bool Porous, int NP>
 Vec3 Solver::sumImageMomentum(std::size_t i, const mirror_wall::PlaneSet<NP>& planes, const std::uint32_t* js,
                               std::uint32_t count, const Vec3& wallVelocity, bool noSlip) const {
     const Particles& P = particles_;
@@ -381,6 +402,8 @@ Vec3 Solver::sumImageMomentum(std::size_t i, const mirror_wall::PlaneSet<NP>& pl
     const Xyz xi = xyz(P.x[i]), vi = xyz(P.v[i]), g = xyz(gravity::acceleration(config_.gravity));
     const double h = kernel_.h(), alpha = config_.av_alpha, beta = config_.av_beta;
     const double rhoi = rhoPair_[i], ci = soundSpeed_[i], pri = pOverRho2_[i];
+    const double pOverRhoI = Porous ? pOverRho_[i] : 0.0, invRhoI = Porous ? invRho_[i] : 0.0;
+    const double* eps = P.eps.data();
     const Sym3 sri = sOverRho2_[i];
     const Xyz vw2 = xyz(2.0 * wallVelocity);
     const Kernel& kernel = kernel_;
@@ -394,8 +417,10 @@ Vec3 Solver::sumImageMomentum(std::size_t i, const mirror_wall::PlaneSet<NP>& pl
         const Xyz gW = times(xim, kernel.gradFactor(std::sqrt(ri2)));
         // Pressure extrapolated hydrostatically to the image (Adami et al. 2012, eq. 27),
         // density from the EOS's local slope.
-        const double pj = std::max(p[j] + rho[j] * g.dot(shift), pCut[material[j]]);
-        const double cj = c[j], rhoj = rho[j] + (pj - p[j]) / (cj * cj);
+        // Porous: the intrinsic density rho_j / eps_j carries the hydrostatic column.
+        const double epsj = Porous ? eps[j] : 1.0;
+        const double pj = std::max(p[j] + (Porous ? rho[j] / epsj : rho[j]) * g.dot(shift), pCut[material[j]]);
+        const double cj = c[j], rhoj = rho[j] + (Porous ? epsj : 1.0) * (pj - p[j]) / (cj * cj);
         const Xyz vj = at(V, j);
         const Xyz vij = noSlip ? Xyz{vi.x + vj.x - vw2.x, vi.y + vj.y - vw2.y, vi.z + vj.z - vw2.z}
                                : minus(vi, mirror_wall::reflect(vj, planes));
@@ -406,7 +431,8 @@ Vec3 Solver::sumImageMomentum(std::size_t i, const mirror_wall::PlaneSet<NP>& pl
         // cancel the wall's shear stress on the fluid (docs/physics.md 5).
         const Sym3 sj{sr[j].xx, sr[j].yy, sr[j].zz, sr[j].xy, sr[j].xz, sr[j].yz};
         const Sym3 srj = noSlip ? sj : mirror_wall::reflect(sj, planes);
-        const Xyz a = momentum::pair(m[j], pri, pj / (rhoj * rhoj), sri, srj, pi, gW);
+        const double pri_j = Porous ? pOverRhoI / rhoj : pri, prj_i = Porous ? pj / rhoj * invRhoI : pj / (rhoj * rhoj);
+        const Xyz a = momentum::pair(m[j], pri_j, prj_i, sri, srj, pi, gW);
         ax += a.x, ay += a.y, az += a.z;
     }
     return {ax, ay, az};
@@ -459,7 +485,7 @@ void Solver::pairForcesAndGravity() {
     Particles& P = particles_;
     const Vec3 g = gravity::acceleration(config_.gravity);
     forEachParticle(P.size(), [&](std::size_t i) {
-        const Vec3 acc = sumFluidMomentum(i);
+        const Vec3 acc = porous_ ? sumFluidMomentum<true>(i) : sumFluidMomentum<false>(i);
         std::int64_t pairs = std::int64_t(nbrCount_[i]) - 1;
         mirror_wall::Plane planes[FluidWalls::maxHits];
         const int nPlanes = walls_.planes(i, planes);
@@ -468,8 +494,10 @@ void Solver::pairForcesAndGravity() {
         if (walls_.hasImages(i)) {  // mirror images: their force is the walls' force
             forEachImageSet<true>(i, planes, [&](const auto& set, unsigned mask, const std::uint32_t* js, std::uint32_t count) {
                 pairs += count;
-                const Vec3 share = sumImageMomentum(i, set, js, count, walls_.imageWallVelocity(i, mask),
-                                                    walls_.imageNoSlip(i, mask)) /
+                const Vec3 wallVelocity = walls_.imageWallVelocity(i, mask);
+                const bool noSlip = walls_.imageNoSlip(i, mask);
+                const Vec3 share = (porous_ ? sumImageMomentum<true>(i, set, js, count, wallVelocity, noSlip)
+                                            : sumImageMomentum<false>(i, set, js, count, wallVelocity, noSlip)) /
                                    double(mirror_wall::planeCount(mask));
                 for (int q = 0; q < nPlanes; ++q)  // corner images are shared
                     if ((mask >> q) & 1u) wallAcc[q] += share;

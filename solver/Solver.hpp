@@ -93,6 +93,25 @@ public:
     void setStepCap(double dt) { stepCap_ = dt; }
     // The cell grid of the current positions (forEachNear takes any search radius).
     const CellGrid& cellGrid() const { return grid_; }
+    // The wall planes within max(2h, wallReach) of particle i at the last wall search (nearest
+    // first, at most maxWallPlanes); returns how many. setWallReach: a longer search than the
+    // images need, for a wider kernel's mirror images (the locally averaged coupling's fluid
+    // fraction, h_c > h); set before initialize(). Planes beyond 2h add no image terms.
+    static constexpr int maxWallPlanes = FluidWalls::maxHits;
+    int wallPlanes(std::size_t i, mirror_wall::Plane* planes) const { return walls_.planes(i, planes); }
+    void setWallReach(double r) { wallReach_ = r; }
+    // The locally averaged coupling (docs/physics.md 4b): rho is the apparent density eps rho_f,
+    // which jumps by 1/eps at a bed's edge while p does not. The pressure pair then takes the
+    // form m_j (p_i + p_j) / (rho_i rho_j) (Colagrossi & Landrini 2003's for density jumps):
+    // with uniform volumes m/rho it is exact for a constant p whatever the densities, where
+    // m_j (p_i / rho_i^2 + p_j / rho_j^2) errs by p times the density's jump (a saturated bed
+    // at rest under 3 cm of water moved at 0.1 m/s, its top layer's pressure a third of
+    // rho_f g depth). Both are antisymmetric in i, j: momentum is kept. Set before initialize().
+    void setPorous(bool on) { porous_ = on; }
+    // The EOS again at the present densities (pair density, pressure, sound speed), after
+    // something it reads other than rho changed: the fluid fraction (porous runs).
+    void refreshEquationOfState() { advanceDensityAndPressure(0.0); }
+    bool porous() const { return porous_; }
 
     double time() const { return state_.time; }
     std::int64_t stepCount() const { return state_.step; }
@@ -151,6 +170,7 @@ private:
     // artificial viscosity.
     template <bool DensityDiffusion>
     void sumFluidKinematics(std::size_t i, Mat3& L, double& drho) const;
+    template <bool Porous>
     Vec3 sumFluidMomentum(std::size_t i) const;
     // The same over the mirror images, across one plane set, of the neighbours js of i
     // (docs/physics.md 5, MirrorWall.hpp); wallVelocity = imageWallVelocity of the set, noSlip =
@@ -158,14 +178,16 @@ private:
     template <int NP>
     void sumImageKinematics(std::size_t i, const mirror_wall::PlaneSet<NP>& planes, const std::uint32_t* js,
                             std::uint32_t count, const Vec3& wallVelocity, bool noSlip, Mat3& L, double& drho) const;
-    template <int NP>
+    template <bool Porous, int NP>
     Vec3 sumImageMomentum(std::size_t i, const mirror_wall::PlaneSet<NP>& planes, const std::uint32_t* js,
                           std::uint32_t count, const Vec3& wallVelocity, bool noSlip) const;
     // FluidWalls::forEachImageSet over i's neighbour list.
     template <bool Replay, class F>
     void forEachImageSet(std::size_t i, const mirror_wall::Plane* planes, F&& f);
     void updatePressure();
-    void updatePressure(std::size_t i);  // p, sound speed, p / rho^2 from rhoPair_
+    // p, sound speed, p / rho^2 from rhoPair_: the EOS at the intrinsic density rhoPair_ / eps
+    // (docs/physics.md 4b; eps = 1 without the locally averaged coupling).
+    void updatePressure(std::size_t i);
 
     SolverConfig config_;
     std::vector<MaterialParams> materials_;
@@ -180,19 +202,24 @@ private:
     std::vector<std::uint8_t> outside_;    // per particle, removeOutflow's test
     std::vector<std::uint32_t> keep_;      // removeOutflow's selection
     double stepCap_ = std::numeric_limits<double>::infinity();
+    double wallReach_ = 0.0;  // m, setWallReach
     std::int64_t lastPairs_ = 0;
     static constexpr std::int64_t logInterval = 5000;  // steps between info lines
     std::array<std::int64_t, 5> criterionCount_{};      // per StepCriterion since the last line
 
     // Per-particle scratch, recomputed every step (sized once).
     std::vector<double> pOverRho2_, soundSpeed_;
+    std::vector<double> pOverRho_, invRho_;  // porous_: p / rho and 1 / rho of the pressure pair
+    bool porous_ = false;
     std::vector<double> pCutOfMaterial_;  // Pa, materials_[m].p_cut (gathered by the image loops)
     std::vector<double> rhoFloorOfMaterial_;  // kg/m^3, least pair density per material (0 = none; DensityFloor.hpp)
     // Density of each particle in the pair terms (volumes m/rho, sigma/rho^2, artificial
     // viscosity): rho clamped at its material's floor. rho itself (continuity, EOS) is not.
     std::vector<double> rhoPair_;
+    // With the locally averaged coupling rho is the apparent density eps rho_f: the floor
+    // applies to the intrinsic one, rho / eps >= rho_cut (eps = 1 without it: unchanged).
     double pairDensity(std::size_t i) const {
-        return density_floor::apply(particles_.rho[i], rhoFloorOfMaterial_[particles_.material[i]]);
+        return density_floor::apply(particles_.rho[i], particles_.eps[i] * rhoFloorOfMaterial_[particles_.material[i]]);
     }
     std::vector<Sym3> sOverRho2_;
     std::vector<std::int64_t> pairCount_;

@@ -196,9 +196,25 @@ const ParamGroup<solver::CouplingParams>& couplingParameters() {
         using F = solver::coupling::GrainFluidParams;
         using P = solver::coupling::SamplingParams;
         using PG = solver::coupling::PressureGradient;
+        Names<solver::CouplingModel> models = {{"drag_buoyancy", solver::CouplingModel::DragBuoyancy},
+                                               {"locally_averaged", solver::CouplingModel::LocallyAveraged}};
+        g.choice("model", &S::model, models,
+                 {.doc = "How the fluid sees the grains. drag_buoyancy: the fluid equations as without grains, the "
+                         "grains get drag and buoyancy and the fluid their reaction (the slurry also fills the "
+                         "grains' volume; docs/physics.md 4). locally_averaged: the fluid carries its volume fraction "
+                         "eps from the grains around it, its density is the apparent eps rho_f, the EOS reads the "
+                         "intrinsic density, a grain also gets V div s, and fluid seeded among grains fills only "
+                         "their pores (Robinson, Ramaioli & Luding 2014; docs/physics.md 4b; valid for h_c >= ~2 d "
+                         "and 0.5 <= eps <= 1; needs simulate.delta_sph = 0)."});
+        Names<solver::coupling::DragCorrelation> laws = {{"ergun_wen_yu", solver::coupling::DragCorrelation::ErgunWenYu},
+                                                         {"di_felice", solver::coupling::DragCorrelation::DiFelice}};
+        g.choice("drag_law", in(&S::forces, &F::correlation), laws,
+                 {.doc = "Drag correlation: ergun_wen_yu (Ergun below porosity 0.8, Wen-Yu with Brown-Lawler C_d above; "
+                         "docs/physics.md 4) or di_felice (Di Felice 1994, one correlation of fluidisation and "
+                         "sedimentation data over the whole range: a suspension below porosity 0.8 settles about 30 % "
+                         "slower under Ergun than Richardson-Zaki's law, V11)."});
         g.boolean("drag", in(&S::forces, &F::drag),
-                  {.doc = "Fluid drag on the grains (Ergun below porosity 0.8, Wen-Yu with Brown-Lawler C_d above; "
-                          "docs/physics.md 4)."});
+                  {.doc = "Fluid drag on the grains (coupling.drag_law)."});
         g.boolean("buoyancy", in(&S::forces, &F::buoyancy), {.doc = "Buoyancy -V grad p on the grains."});
         g.boolean("reaction", in(&S::forces, &F::reaction),
                   {.doc = "The equal and opposite reaction of drag and buoyancy on the fluid (false: one-way "
@@ -213,7 +229,8 @@ const ParamGroup<solver::CouplingParams>& couplingParameters() {
                     "grain itself, so a lone grain sees 1 - d^3 / (6 h_c^3): keep h_c >= 1.5 d."});
         g.number("porosity_min", in(&S::sampling, &P::porosity_min),
                  {.min = 0, .max = 1, .minExclusive = true, .maxExclusive = true,
-                  .doc = "Lower clip of the porosity at a grain, (0, 1)."});
+                  .doc = "Lower clip of the porosity at a grain and, with the locally averaged model, of the "
+                          "fluid fraction at a fluid particle, (0, 1)."});
         Names<PG> gradients;  // the names pressureGradientNamed knows
         for (const char* n : {"linear_fit", "shepard_difference", "gated_fit"})
             gradients.emplace_back(n, *solver::coupling::pressureGradientNamed(n));
@@ -264,6 +281,11 @@ GrainCase readGrainCase(const CaseFile& cf, const solver::SolverConfig& config) 
     if (!gc.blocks.empty() && gc.materials.empty())
         throw InputError(cf.file().string() + ": [[grains]] without a [[grain_material]]");
     gc.coupling = couplingParameters().from(cf);
+    if (gc.coupling.model == solver::CouplingModel::LocallyAveraged && config.delta_sph > 0.0)
+        throw InputError(fmt::format("{}: coupling.model = \"locally_averaged\" with simulate.delta_sph = {}: density "
+                                     "diffusion would smooth the apparent density eps rho_f across a bed's edge; set "
+                                     "simulate.delta_sph = 0 or coupling.model = \"drag_buoyancy\"",
+                                     cf.file().string(), config.delta_sph));
 
     for (std::size_t i = 0; i < specs.size(); ++i) gc.fingerprint += grainMaterialParameters().fingerprint(specs[i], i);
     for (std::size_t i = 0; i < blocks.size(); ++i) gc.fingerprint += grainParameters().fingerprint(blocks[i], i);

@@ -15,7 +15,7 @@ void permuteField(std::vector<T>& field, const std::vector<std::uint32_t>& order
 
 void Particles::reserve(std::size_t n) {
     for (auto* f : {&x, &v, &a, &fc}) f->reserve(n);
-    for (auto* f : {&rho, &drho, &p, &epsp, &m, &muEff}) f->reserve(n);
+    for (auto* f : {&rho, &drho, &p, &epsp, &m, &muEff, &eps}) f->reserve(n);
     s.reserve(n);
     material.reserve(n);
     id.reserve(n);
@@ -33,13 +33,14 @@ void Particles::add(const Vec3& pos, const Vec3& vel, double mass, double densit
     epsp.push_back(0.0);
     m.push_back(mass);
     muEff.push_back(0.0);
+    eps.push_back(1.0);
     s.push_back(Sym3{});
     material.push_back(materialIndex);
 }
 
 void Particles::permute(const std::vector<std::uint32_t>& order) {
     for (auto* f : {&x, &v, &a, &fc}) permuteField(*f, order, scratchVec_);
-    for (auto* f : {&rho, &drho, &p, &epsp, &m, &muEff}) permuteField(*f, order, scratchReal_);
+    for (auto* f : {&rho, &drho, &p, &epsp, &m, &muEff, &eps}) permuteField(*f, order, scratchReal_);
     permuteField(s, order, scratchSym_);
     permuteField(id, order, scratchInt_);
     // material is int32: route through the int64 scratch to avoid a fifth buffer type.

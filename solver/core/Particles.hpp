@@ -7,7 +7,9 @@
 //   6 components), epsp accumulated effective plastic strain, m mass kg, material index
 //   into the run's material list, id a stable particle id (survives reordering),
 //   fc wall-contact force on the particle N (last rate evaluation), muEff the effective
-//   viscosity of the last stress update Pa s (enters the viscous step limit).
+//   viscosity of the last stress update Pa s (enters the viscous step limit), eps the fluid
+//   volume fraction around the particle (1; below 1 among grains with the locally averaged
+//   coupling, docs/physics.md 4b: rho is then the apparent density eps rho_f).
 #include <cstdint>
 #include <vector>
 
@@ -17,7 +19,7 @@ namespace sabo::solver {
 
 struct Particles {
     std::vector<Vec3> x, v, a, fc;
-    std::vector<double> rho, drho, p, epsp, m, muEff;
+    std::vector<double> rho, drho, p, epsp, m, muEff, eps;
     std::vector<Sym3> s;
     std::vector<std::int32_t> material;
     std::vector<std::int64_t> id;

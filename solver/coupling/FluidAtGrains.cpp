@@ -31,12 +31,19 @@ void sampleFluidAtGrains(const Particles& fluid, const KernelPairs& pairs, const
     for (auto* f : {&out.shepard, &out.porosity, &out.rho, &out.mu, &out.pressure}) f->assign(n, 0.0);
     out.velocity.assign(n, Vec3::Zero());
     out.gradP.assign(n, Vec3::Zero());
+    out.divStress.assign(n, Vec3::Zero());
+    // The locally averaged coupling: the intrinsic density rho_a / eps_a at the grain (arrays
+    // filled field by field may lack eps).
+    const double* epsA = fluid.eps.size() == fluid.size() ? fluid.eps.data() : nullptr;
+    const bool fromFluid = params.porosity_from_fluid && epsA;
     const bool linearFit = params.pressure_gradient == PressureGradient::LinearFit;
     // Each SPH particle is a neighbour of many grains (tens at a terrain case's resolution).
     std::vector<double>& volume = out.fluidVolume;
     volume.resize(fluid.size());
     forEachParticle(fluid.size(), [&](std::size_t a) { volume[a] = fluid.m[a] / rhoA[a]; });
-    dem::forEachGrain(n, [&](std::size_t k) {
+    // Porous (the locally averaged coupling): its extra sums in a copy of the loop of their own,
+    // so that the other model's loop compiles as it did without them (the same bits).
+    auto sampleGrain = [&]<bool Porous>(std::size_t k) {
         const Vec3& xk = grains.x[k];
         double solid = 0.0;
         const KernelPairs::Span grainsNear = grainPairs.of(k);
@@ -45,7 +52,7 @@ void sampleFluidAtGrains(const Particles& fluid, const KernelPairs& pairs, const
         out.porosity[k] = std::clamp(1.0 - solid, params.porosity_min, 1.0);
 
         const KernelPairs::Span near = pairs.of(k);
-        double s = 0.0, rho = 0.0, mu = 0.0, p = 0.0;
+        double s = 0.0, rho = 0.0, mu = 0.0, p = 0.0, e = 0.0;
         Vec3 u = Vec3::Zero();
         Eigen::Matrix4d A = Eigen::Matrix4d::Zero();  // linear fit: sum V W [1 dx][1 dx]^T
         Eigen::Vector4d b = Eigen::Vector4d::Zero();
@@ -53,7 +60,12 @@ void sampleFluidAtGrains(const Particles& fluid, const KernelPairs& pairs, const
             const std::uint32_t a = near.j[i];
             const double w = volume[a] * near.W[i];
             s += w;
-            rho += w * rhoA[a];
+            if constexpr (Porous) {
+                rho += w * (rhoA[a] / epsA[a]);
+                if (fromFluid) e += w * epsA[a];
+            } else {
+                rho += w * rhoA[a];
+            }
             mu += w * muOfMaterial[fluid.material[a]];
             p += w * fluid.p[a];
             u += w * fluid.v[a];
@@ -70,6 +82,20 @@ void sampleFluidAtGrains(const Particles& fluid, const KernelPairs& pairs, const
         out.mu[k] = mu / s;
         out.pressure[k] = p / s;
         out.velocity[k] = u / s;
+        if constexpr (Porous) {
+            if (fromFluid) out.porosity[k] = std::clamp(e / s, params.porosity_min, 1.0);
+        }
+        if (Porous && params.stress_divergence) {
+            Sym3 mean;
+            for (std::uint32_t i = 0; i < near.count; ++i)
+                mean = mean + fluid.s[near.j[i]] * (volume[near.j[i]] * near.W[i] / s);
+            Vec3 div = Vec3::Zero();
+            for (std::uint32_t i = 0; i < near.count; ++i) {
+                const std::uint32_t a = near.j[i];
+                div += (fluid.s[a] + mean * -1.0) * ((xk - fluid.x[a]) * (volume[a] * near.gradFactor[i]));
+            }
+            out.divStress[k] = div;
+        }
         if (linearFit) {
             if (kernel.dim() == 2) A(2, 2) += 1.0;  // plane runs in x-z: the y slope is 0 by construction
             const Eigen::FullPivLU<Eigen::Matrix4d> lu(A);
@@ -109,7 +135,11 @@ void sampleFluidAtGrains(const Particles& fluid, const KernelPairs& pairs, const
             g += volume[a] * (fluid.p[a] - pk) * ((xk - fluid.x[a]) * near.gradFactor[i]);
         }
         out.gradP[k] = g;
-    });
+    };
+    if (epsA && (params.porosity_from_fluid || params.stress_divergence))
+        dem::forEachGrain(n, [&](std::size_t k) { sampleGrain.template operator()<true>(k); });
+    else
+        dem::forEachGrain(n, [&](std::size_t k) { sampleGrain.template operator()<false>(k); });
 }
 
 void sampleFluidAtGrains(const Particles& fluid, const CellGrid& sphGrid, const dem::Grains& grains,

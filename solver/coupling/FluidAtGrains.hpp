@@ -12,6 +12,11 @@
 //                      tank sees half a kernel, and the plain form then misses its buoyancy;
 //                      or the gated fit (GatedFit below): the fit where the neighbours span
 //                      the kernel, the plain form where they do not.
+//   stress divergence  (locally averaged coupling only, docs/physics.md 4b) the same Shepard
+//                      difference form on the deviatoric stress:
+//                      sum_a (m_a/rho_a)(s_a - s~_k) . grad_k W_ka
+// With the locally averaged coupling rho_a is the apparent density eps_a rho_f: the volumes
+// m_a/rho_a are the mixture's, and the density at the grain is the intrinsic rho_a / eps_a.
 // Gather-style over grains (each grain writes its own entries), deterministic. The SPH
 // neighbours (and the grains of the porosity sum) come from KernelPairs lists, found once per
 // step with their kernel values.
@@ -51,12 +56,18 @@ struct FluidAtGrains {
     std::vector<double> pressure;  // Pa
     std::vector<Vec3> velocity;    // u_k, m/s
     std::vector<Vec3> gradP;       // Pa/m
+    std::vector<Vec3> divStress;   // Pa/m (zero unless SamplingParams::stress_divergence)
     std::vector<double> fluidVolume;  // scratch: m_a / rho_a of each SPH particle, once per call
 };
 
 struct SamplingParams {
     double porosity_min = 0.2;  // lower clip of eps, (0, 1)
     PressureGradient pressure_gradient = PressureGradient::LinearFit;
+    bool stress_divergence = false;  // also sample div s (the locally averaged coupling)
+    // The porosity at a grain as the Shepard mean of the fluid's fraction eps_a around it
+    // (the locally averaged coupling: the same field the fluid sees, with its wall images;
+    // FluidFraction.hpp); a dry grain keeps the grains' sum.
+    bool porosity_from_fluid = false;
 };
 
 // Porosity a lone grain of diameter d computes for itself: the sum over l includes l = k,

@@ -14,10 +14,11 @@ void grainFluidForces(const dem::Grains& grains, const FluidAtGrains& fluid, con
         const double d = 2.0 * grains.radius[k], volume = dem::sphereVolume(grains.radius[k]);
         Vec3 f = Vec3::Zero();
         if (params.drag) {
-            const DragInput in{fluid.porosity[k], d, params.sphericity, fluid.rho[k], fluid.mu[k]};
+            const DragInput in{fluid.porosity[k], d, params.sphericity, fluid.rho[k], fluid.mu[k], params.correlation};
             f += dragForce(in, volume, fluid.velocity[k], grains.v[k]);
         }
         if (params.buoyancy) f -= volume * fluid.gradP[k];
+        if (params.stress) f += volume * fluid.divStress[k];
         force[k] = f;
     });
 }

@@ -2,6 +2,7 @@
 // SPH-DEM interaction forces (docs/physics.md section 4), each term switchable:
 //   drag      F_d = beta V_k (u_k - v_k) / (1 - eps_k)              (DragLaw.hpp)
 //   buoyancy  F_b = -V_k (grad p)_k   (a grain at rest in still fluid: rho_f V_k g upwards)
+//   stress    F_s = V_k (div s)_k     (the locally averaged coupling, docs/physics.md 4b)
 //   reaction  a_a += -sum_k (F_d + F_b)_k (m_a/rho_a) W_ak / (m_a S_k)   on every SPH particle
 // The reaction spreads each grain's force over the fluid with the same Shepard weights that
 // sampled the fluid, so the fluid receives exactly minus what the grains get (Newton's third
@@ -18,9 +19,11 @@ struct GrainFluidParams {
     bool drag = true;
     bool buoyancy = true;
     bool reaction = true;     // off: one-way coupling (the fluid does not feel the grains)
+    bool stress = false;      // F_s (the locally averaged coupling sets it)
+    DragCorrelation correlation = DragCorrelation::ErgunWenYu;
 };
 
-// Drag + buoyancy on each grain, N (written to force, sized to the grains).
+// Drag + buoyancy (+ stress) on each grain, N (written to force, sized to the grains).
 void grainFluidForces(const dem::Grains& grains, const FluidAtGrains& fluid, const GrainFluidParams& params,
                       std::vector<Vec3>& force);
 

@@ -7,7 +7,7 @@
 
 namespace sabo::solver::io {
 
-constexpr int kParticleFieldCount = 13;
+constexpr int kParticleFieldCount = 14;
 
 // Calls f(name, field) for each field (P = Particles or const Particles).
 template <class P, class F>
@@ -23,6 +23,7 @@ void forEachParticleField(P& p, F&& f) {
     f("plastic_strain", p.epsp);
     f("mass", p.m);
     f("effective_viscosity", p.muEff);
+    f("fluid_fraction", p.eps);
     f("deviatoric_stress", p.s);
     f("material", p.material);
     f("id", p.id);

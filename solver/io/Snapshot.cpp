@@ -30,7 +30,7 @@ constexpr XdmfField kFields[] = {
     {"deviatoric_stress", "Tensor6", "Float", 4, 6}, {"plastic_strain", "Scalar", "Float", 4, 1},
     {"mass", "Scalar", "Float", 8, 1},        {"contact_force", "Vector", "Float", 4, 3},
     {"material", "Scalar", "Int", 4, 1},      {"id", "Scalar", "Int", 8, 1},
-    {"volume", "Scalar", "Float", 8, 1},
+    {"volume", "Scalar", "Float", 8, 1},      {"fluid_fraction", "Scalar", "Float", 4, 1},
 };
 
 std::filesystem::path particleFile(std::size_t index) {
@@ -62,6 +62,7 @@ void writeSnapshot(const std::filesystem::path& file, const Particles& p, double
         g.write("volume", volumesAt(p, p.rho));
     else
         g.write("volume", volume);
+    g.write("fluid_fraction", toFloat(p.eps));
     f.close();
 }
 
@@ -113,6 +114,10 @@ Snapshot readSnapshot(const std::filesystem::path& file) {
     P.a.assign(n, Vec3::Zero());
     P.drho.assign(n, 0.0);
     P.muEff.assign(n, 0.0);
+    if (g.exists("fluid_fraction"))  // float in the file: 1 stays exactly 1
+        scalar("fluid_fraction", P.eps);
+    else
+        P.eps.assign(n, 1.0);
     return s;
 }
 

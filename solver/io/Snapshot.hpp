@@ -42,7 +42,7 @@ struct Snapshot {
     int dim = 3;
     std::vector<std::string> materialNames;
     OutflowTally outflow;  // removed at the outflow boundary by then
-    // x, v, rho, p, s, epsp, m, fc, material, id filled; a, drho, muEff zero.
+    // x, v, rho, p, s, epsp, m, fc, material, id, eps filled (eps 1 in files written before it); a, drho, muEff zero.
     Particles particles;
     // The "volume" field, m^3 (m / rho for snapshots written before it existed).
     std::vector<double> volume;

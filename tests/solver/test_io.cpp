@@ -38,6 +38,7 @@ Particles randomParticles(std::size_t n, unsigned seed) {
         p.p.back() = 1e4 * u(rng);
         p.epsp.back() = std::abs(u(rng));
         p.muEff.back() = std::abs(u(rng));
+        p.eps.back() = 0.5 + 0.5 * std::abs(u(rng));
         p.s.back() = {u(rng), u(rng), u(rng), u(rng), u(rng), u(rng)};
         p.id.back() = std::int64_t(1000 + 7 * i);
     }
@@ -132,6 +133,7 @@ TEST_CASE("io: snapshot round trip", "[io]") {
         }
         floatsExact &= q.rho[i] == double(float(p.rho[i])) && q.p[i] == double(float(p.p[i]));
         floatsExact &= q.epsp[i] == double(float(p.epsp[i]));
+        floatsExact &= q.eps[i] == double(float(p.eps[i]));
         const Sym3 &a = q.s[i], &b = p.s[i];
         floatsExact &= a.xx == double(float(b.xx)) && a.yy == double(float(b.yy)) && a.zz == double(float(b.zz)) &&
                        a.xy == double(float(b.xy)) && a.xz == double(float(b.xz)) && a.yz == double(float(b.yz));
@@ -185,7 +187,7 @@ TEST_CASE("io: the XDMF series is well-formed and refers to existing datasets", 
         const auto shape = f.root().shape(m[5]);
         good += shape.rows == std::stoul(m[1]) && shape.cols == (m[3].matched ? std::stoul(m[3]) : 0u);
     }
-    CHECK(items == 3 * 11);  // 3 snapshots x (geometry + 10 attributes)
+    CHECK(items == 3 * 12);  // 3 snapshots x (geometry + 11 attributes)
     CHECK(good == items);
     const std::regex time(R"(<Time Value="([^"]+)\")");
     std::vector<double> times;
