@@ -33,11 +33,16 @@ void deposit(std::ostream& o, const RunAnalysis& a, const Observations& obs, con
     o << "## 1. Deposit\n\n"
       << fmt::format("Net deposit at t = {:.2f} s: material slower than {} m/s spread onto the DEM cells by its "
                      "own volume (SPH mass / density; grains solid / (1 - {:.2f})), minus the pre-event sediment "
-                     "bed: `deposit_depth.tif`. Deposited {} m³ in all; maximum depth **{} m**{}. Where slurry fills the "
-                     "pores of deposited grains it is counted again: with grains, depths are an upper bound.\n\n",
+                     "bed: `deposit_depth.tif`. Deposited {} m³ in all; maximum depth **{} m**{}. {}\n\n",
                      a.endTime, s.restSpeed, s.bedPorosity, f0(a.deposit.volume), f2(a.deposit.maxDepth),
                      a.deposit.maxDepth > 0 ? fmt::format(" at ({:.1f}, {:.1f})", a.deposit.maxAt.x, a.deposit.maxAt.y)
-                                            : std::string(" (nothing at rest)"))
+                                            : std::string(" (nothing at rest)"),
+                     a.depositCountedOnce
+                         ? "The slurry carried its volume fraction (the locally averaged coupling): in each cell the "
+                           "liquid fills the grains' pores first, and slurry and grains are counted once "
+                           "(max(liquid + solid, solid / (1 - n)))."
+                         : "Where slurry fills the pores of deposited grains it is counted again: with grains, depths "
+                           "are an upper bound (coupling.model = \"locally_averaged\" counts them once).")
       << "| zone | deposited (at rest) m³ | all material present m³ | field m³ | deposited / field |\n|---|---|---|---|---|\n";
     for (const auto& z : a.zones)
         o << fmt::format("| {} | {} | {} | {} | {} |\n", z.zone, f0(z.deposited), f0(z.present),

@@ -168,17 +168,39 @@ RunAnalysis analyseRun(const TerrainData& terrain, const SimulateRun& run, const
     readSimulateMaxima(run, dem, s.hazardMinDepth, a);
 
     // Deposit: material at rest at the end minus the pre-event bed; and all material. Grains
-    // count with their pores (solid / (1 - n)), as the bed they came from; slurry that sits in
-    // those pores is then counted twice, so with grains this is an upper bound.
-    DepositParticles atRest, all;
+    // count with their pores (solid / (1 - n)), as the bed they came from. With the locally
+    // averaged coupling the slurry's particles know their liquid (fraction x volume) and each
+    // cell holds the mixture once (depositOfMixture); otherwise the slurry in the grains'
+    // pores is counted again, and with grains the deposit is an upper bound.
     auto everything = [](std::size_t) { return true; };
-    appendDeposit(atRest, slurryEnd, 1.0, 1.0, [&](std::size_t k) { return slurryEnd.speed[k] < s.restSpeed; });
-    appendDeposit(atRest, grainsEnd, bulk, 1.0, [&](std::size_t k) { return grainsEnd.speed[k] < s.restSpeed; });
-    appendDeposit(all, slurryEnd, 1.0, 1.0, everything);
-    appendDeposit(all, grainsEnd, bulk, 1.0, everything);
-    for (DepositParticles* d : {&atRest, &all}) appendDeposit(*d, grains0, bulk, -1.0, everything);
-    a.deposit = depositFromParticles(dem, atRest);
-    a.material = depositFromParticles(dem, all);
+    auto resting = [&](const Frame& f) { return [&](std::size_t k) { return f.speed[k] < s.restSpeed; }; };
+    a.depositCountedOnce = run.locallyAveraged();
+    if (a.depositCountedOnce) {
+        DepositParticles liquidAtRest, liquid, solidAtRest, solid, before;
+        auto appendLiquid = [&](DepositParticles& d, const std::function<bool(std::size_t)>& keep) {
+            for (std::size_t k = 0; k < slurryEnd.size(); ++k)
+                if (keep(k)) {
+                    d.position.push_back(slurryEnd.plan[k]);
+                    d.volume.push_back(slurryEnd.fluidFraction[k] * slurryEnd.volume[k]);
+                }
+        };
+        appendLiquid(liquidAtRest, resting(slurryEnd));
+        appendLiquid(liquid, everything);
+        appendDeposit(solidAtRest, grainsEnd, 1.0, 1.0, resting(grainsEnd));
+        appendDeposit(solid, grainsEnd, 1.0, 1.0, everything);
+        appendDeposit(before, grains0, 1.0, 1.0, everything);
+        a.deposit = depositOfMixture(dem, liquidAtRest, solidAtRest, before, s.bedPorosity);
+        a.material = depositOfMixture(dem, liquid, solid, before, s.bedPorosity);
+    } else {
+        DepositParticles atRest, all;
+        appendDeposit(atRest, slurryEnd, 1.0, 1.0, resting(slurryEnd));
+        appendDeposit(atRest, grainsEnd, bulk, 1.0, resting(grainsEnd));
+        appendDeposit(all, slurryEnd, 1.0, 1.0, everything);
+        appendDeposit(all, grainsEnd, bulk, 1.0, everything);
+        for (DepositParticles* d : {&atRest, &all}) appendDeposit(*d, grains0, bulk, -1.0, everything);
+        a.deposit = depositFromParticles(dem, atRest);
+        a.material = depositFromParticles(dem, all);
+    }
     for (const Zone* z : zones) a.zones.push_back({z->name, volumeInZone(a.deposit, *z), volumeInZone(a.material, *z)});
     a.mass = massBalance(dem, terrain.zones.withRole(ZoneRole::Source), slurry0, slurryEnd, grains0, grainsEnd,
                          s.restSpeed);

@@ -111,6 +111,9 @@ struct RunAnalysis {
     bool grainsSimulated = false;
     Deposit deposit;   // net deposit at the end (deposit_depth.tif)
     Deposit material;  // all material at the end, above the pre-event bed
+    // Slurry and grains counted once per cell (the locally averaged coupling ran:
+    // depositOfMixture); false: summed, the slurry in the grains' pores counted again.
+    bool depositCountedOnce = false;
     std::vector<ZoneVolume> zones;
     MassBalance mass;
     std::vector<MonitorHistory> monitors;

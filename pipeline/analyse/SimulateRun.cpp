@@ -85,6 +85,7 @@ Frame SimulateRun::particles(std::size_t index) const {
     for (std::size_t i = 0; i < P.size(); ++i)
         f.add({P.x[i].x() + origin.x, P.x[i].y() + origin.y}, P.x[i].z(), P.v[i].norm(), P.m[i], s.volume[i], 0.0,
               P.id[i]);
+    f.fluidFraction = P.eps;
     return f;
 }
 

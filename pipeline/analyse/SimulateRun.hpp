@@ -29,6 +29,9 @@ struct Frame {
     std::vector<double> volume;      // m3: SPH mass / density; grain sphere volume (solid)
     std::vector<double> radius;      // m: grains; 0 for SPH particles
     std::vector<std::int64_t> id;
+    // SPH particles: the fluid fraction (the liquid's share of `volume`; 1 without the
+    // locally averaged coupling); empty for grains.
+    std::vector<double> fluidFraction;
     // What of this phase had left the run through simulate's outflow boundary by then (the
     // snapshot's attributes; zero for older runs): released = this frame + outflow.
     solver::OutflowTally outflow;
@@ -49,6 +52,8 @@ struct SimulateRun {
     ProbeTable probes;
 
     bool grainsSimulated() const { return !grainSnapshots.empty(); }
+    // The fluid carried its volume fraction (coupling.model = "locally_averaged", summary.json).
+    bool locallyAveraged() const { return summary.value("coupling_model", std::string()) == "locally_averaged"; }
     Frame particles(std::size_t index) const;
     // Grain snapshot `index`; before the coupling index 0 reads grains.h5 (at rest) and
     // other indices throw. Empty frame when the run has no grains at all.

@@ -25,22 +25,31 @@ CellShares cellShares(const Heightfield& dem, Vec2 p) {
     return out;
 }
 
-Deposit depositFromParticles(const Heightfield& dem, const DepositParticles& particles) {
+namespace {
+
+// The particles' volumes spread over the cells (row-major, nx per row); the volume that
+// falls off the terrain added to offTerrain.
+std::vector<double> spreadVolumes(const Heightfield& dem, const DepositParticles& particles, double& offTerrain) {
     if (particles.position.size() != particles.volume.size())
         throw std::invalid_argument("depositFromParticles: positions and volumes differ in length");
     const GridSpec& g = dem.grid();
-    Deposit out;
-    out.depth = Heightfield(g, dem.crs());
     std::vector<double> vol(static_cast<std::size_t>(g.nx) * g.ny, 0.0);
-    auto at = [&](int i, int j) -> double& { return vol[static_cast<std::size_t>(j) * g.nx + i]; };
-
     for (std::size_t k = 0; k < particles.position.size(); ++k) {
         const double v = particles.volume[k];
         const CellShares sh = cellShares(dem, particles.position[k]);
-        if (sh.count == 0) out.offTerrainVolume += v;
-        for (int c = 0; c < sh.count; ++c) at(sh.i[c], sh.j[c]) += v * sh.w[c];
+        if (sh.count == 0) offTerrain += v;
+        for (int c = 0; c < sh.count; ++c) vol[static_cast<std::size_t>(sh.j[c]) * g.nx + sh.i[c]] += v * sh.w[c];
     }
+    return vol;
+}
 
+// The deposit of per-cell volumes: depth, total, deepest cell.
+Deposit depositOfCells(const Heightfield& dem, const std::vector<double>& vol, double offTerrain) {
+    const GridSpec& g = dem.grid();
+    Deposit out;
+    out.depth = Heightfield(g, dem.crs());
+    out.offTerrainVolume = offTerrain;
+    auto at = [&](int i, int j) { return vol[static_cast<std::size_t>(j) * g.nx + i]; };
     const double area = g.cell * g.cell;
     for (int j = 0; j < g.ny; ++j)
         for (int i = 0; i < g.nx; ++i) {
@@ -54,6 +63,26 @@ Deposit depositFromParticles(const Heightfield& dem, const DepositParticles& par
             }
         }
     return out;
+}
+
+}  // namespace
+
+Deposit depositFromParticles(const Heightfield& dem, const DepositParticles& particles) {
+    double off = 0;
+    const std::vector<double> vol = spreadVolumes(dem, particles, off);
+    return depositOfCells(dem, vol, off);
+}
+
+Deposit depositOfMixture(const Heightfield& dem, const DepositParticles& liquid, const DepositParticles& solid,
+                         const DepositParticles& solidBefore, double porosity) {
+    if (!(porosity >= 0.0 && porosity < 1.0))
+        throw std::invalid_argument("depositOfMixture: porosity outside [0, 1)");
+    double offL = 0, offS = 0, offS0 = 0;
+    std::vector<double> vol = spreadVolumes(dem, liquid, offL);
+    const std::vector<double> S = spreadVolumes(dem, solid, offS), S0 = spreadVolumes(dem, solidBefore, offS0);
+    const double bulk = 1.0 / (1.0 - porosity);
+    for (std::size_t c = 0; c < vol.size(); ++c) vol[c] = std::max(vol[c] + S[c], bulk * S[c]) - bulk * S0[c];
+    return depositOfCells(dem, vol, std::max(offL + offS, bulk * offS) - bulk * offS0);
 }
 
 double volumeInZone(const Deposit& deposit, const Zone& zone) {

@@ -41,6 +41,15 @@ CellShares cellShares(const Heightfield& dem, Vec2 p);
 // subtracted from the final one): the raster is then the net change.
 Deposit depositFromParticles(const Heightfield& dem, const DepositParticles& particles);
 
+// The deposit of slurry and grains counted once (the locally averaged coupling, where the
+// slurry's particles know their liquid volume): per cell, with the liquid L, the grains'
+// solid S and the pre-event bed's solid S0 spread as above,
+//   depth = (max(L + S, S / (1 - n)) - S0 / (1 - n)) / cell area,
+// the grains with their pores (bulk S / (1 - n)) unless the liquid more than fills them, when
+// the bulk is liquid plus solid. n: the bed's porosity, [0, 1).
+Deposit depositOfMixture(const Heightfield& dem, const DepositParticles& liquid, const DepositParticles& solid,
+                         const DepositParticles& solidBefore, double porosity);
+
 // Volume of the deposit inside a polygon zone (cells whose centre lies inside, even-odd
 // rule over its rings), m3. Throws std::invalid_argument for a zone that is not a polygon.
 double volumeInZone(const Deposit& deposit, const Zone& zone);

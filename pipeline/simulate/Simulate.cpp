@@ -474,6 +474,9 @@ int simulate(const CaseFile& cf, const SimulateOptions& o) {
                       {"outflow_solid_m3", outDebris.volume}, {"outflow_grains", outDebris.count},
                       {"grains_in_model", grains.size()}}}}},
         {"dem_substeps", run->dem().substepCount()},
+        // analyse counts the deposit's slurry and grains once when the fluid knew its fraction
+        {"coupling_model", run->params().model == solver::CouplingModel::LocallyAveraged ? "locally_averaged"
+                                                                                         : "drag_buoyancy"},
         {"phase_seconds", {{"sph", run->phaseTimes().sph}, {"dem", run->phaseTimes().dem},
                            {"coupling", run->phaseTimes().coupling}}},
     };

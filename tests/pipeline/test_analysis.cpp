@@ -87,6 +87,34 @@ TEST_CASE("particle volume is conserved exactly, also at the edge of the valid a
     CHECK(std::isnan(dep.depth.at(15, 10)));
 }
 
+TEST_CASE("a mixture deposit counts grains and the slurry in their pores once", "[analysis][deposit]") {
+    // Three 1 m cells, each with 1 m3 of grains' solid (bed porosity 0.4: 1.667 m3 of bulk,
+    // 0.667 m3 of pores) and 0, 0.5 and 1.2 m3 of liquid; a fourth with liquid only, a fifth
+    // where a pre-event bed of 0.6 m3 of solid was. At each centre, so nothing is shared.
+    const Heightfield dem = flatDem(10);
+    auto at = [](double x) { return Vec2{x + 0.5, 4.5}; };
+    DepositParticles liquid, solid, before;
+    for (int c = 0; c < 3; ++c) solid.position.push_back(at(c)), solid.volume.push_back(1.0);
+    liquid.position = {at(1), at(2), at(3)};
+    liquid.volume = {0.5, 1.2, 0.3};
+    before.position = {at(4)};
+    before.volume = {0.6};
+    const Deposit d = depositOfMixture(dem, liquid, solid, before, 0.4);
+    const double bulk = 1.0 / 0.6;
+    CHECK(d.depth.at(0, 5) == Approx(bulk));         // dry grains: solid with its pores
+    CHECK(d.depth.at(1, 5) == Approx(bulk));         // the liquid fills part of the pores: the same bulk
+    CHECK(d.depth.at(2, 5) == Approx(2.2));          // more than fills them: solid + liquid
+    CHECK(d.depth.at(3, 5) == Approx(0.3));          // liquid alone
+    CHECK(d.depth.at(4, 5) == Approx(-0.6 * bulk));  // the bed taken away
+    CHECK(d.volume == Approx(2 * bulk + 2.2 + 0.3 - 0.6 * bulk));
+    // Summing the two as before counts the pores' liquid again: 0.5 m3 more in cell 1, 0.667 in cell 2.
+    DepositParticles sum = liquid;
+    for (std::size_t k = 0; k < solid.position.size(); ++k)
+        sum.position.push_back(solid.position[k]), sum.volume.push_back(bulk * solid.volume[k]);
+    sum.position.push_back(before.position[0]), sum.volume.push_back(-bulk * before.volume[0]);
+    CHECK(depositFromParticles(dem, sum).volume - d.volume == Approx(0.5 + bulk - 1.0));
+}
+
 TEST_CASE("a box of deposit straddling two zones splits by area", "[analysis][deposit]") {
     // Uniform 0.5 m thick box over x 10..30, y 10..20; zones meet at x = 16.
     const Heightfield dem = flatDem(40);

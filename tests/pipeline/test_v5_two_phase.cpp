@@ -10,7 +10,9 @@
 // reaction (docs/physics.md 4 has no porosity in the SPH equations); with coupling.buoyancy =
 // false the water front follows the uncoupled one.
 // With SABO_VALIDATION_OUT=DIR the table goes to DIR/v5_two_phase.csv
-// (scripts/v5-two-phase-figure plots it).
+// (scripts/v5-two-phase-figure plots it). Report runs: SABO_V5_L0 (m, default 0.005) and
+// SABO_V5_SET="key=value;..." (more --set options, e.g. coupling.model); the run's deadline
+// grows with (0.005 / L0)^4.
 #include <catch2/catch.hpp>
 
 #include <algorithm>
@@ -40,12 +42,19 @@ test::Curve martinMoyce() { return test::readCurve("data/validation/dambreak_mar
 TEST_CASE("V5: two-phase dam break -- water and grain fronts, grain concentration (coarse)", "[validation][V5]") {
     test::ScratchDir dir("v5");
     const fs::path file = test::sourceDir() / "data/validation/dambreak_two_phase/case.toml";
-    const double L0 = 0.005, a = 0.05, gate = 0.05;
-    const std::vector<std::string> args = {
+    const double L0 = std::stod(env("SABO_V5_L0", "0.005")), a = 0.05, gate = 0.05;
+    std::vector<std::string> args = {
         "simulate", "--case", file.string(), "--out", (dir / "out").string(), "--threads", "1",
         "--set", fmt::format("simulate.particle_spacing={}", L0), "--set", "simulate.h_over_L0=1.3",
         "--set", "material[0].c0=15", "--set", "simulate.output_interval=0.01", "--set", "simulate.probe_interval=0.01"};
-    const Run r = finish(start(args, dir / "v5.log"), dir / "v5.log", 600);
+    const std::string extra = env("SABO_V5_SET", "");
+    for (std::size_t b = 0; b < extra.size();) {
+        const std::size_t e = std::min(extra.find(';', b), extra.size());
+        if (e > b) args.insert(args.end(), {"--set", extra.substr(b, e - b)});
+        b = e + 1;
+    }
+    const int deadline = int(600.0 * std::pow(0.005 / L0, 4));
+    const Run r = finish(start(args, dir / "v5.log"), dir / "v5.log", deadline);
     INFO(r.log);
     REQUIRE(r.exitCode == 0);
     const fs::path out = dir / "out/simulate/snapshots";
@@ -67,7 +76,8 @@ TEST_CASE("V5: two-phase dam break -- water and grain fronts, grain concentratio
         double water = 0, grain = 0, fluidVolume = 0, solidVolume = 0, mass = 0;
         for (std::size_t i = 0; i < s.particles.size(); ++i) {
             water = std::max(water, s.particles.x[i].x() + 0.5 * L0);
-            if (s.particles.x[i].x() > gate) fluidVolume += s.particles.m[i] / s.particles.rho[i];
+            // The liquid's own volume: m / rho is the mixture's with the locally averaged coupling.
+            if (s.particles.x[i].x() > gate) fluidVolume += s.particles.eps[i] * s.particles.m[i] / s.particles.rho[i];
         }
         for (std::size_t i = 0; i < g.grains.size(); ++i) {
             const auto& x = g.grains.x[i];
@@ -95,7 +105,9 @@ TEST_CASE("V5: two-phase dam break -- water and grain fronts, grain concentratio
                              inRange ? fmt::format("{:.5f}", ref) : std::string(""));
     }
     rms = std::sqrt(rms / std::max(compared, 1));
-    std::cout << "V5 two-phase dam break (L0 5 mm, c0 15 m/s, 0-0.2 s):\n" << table.str()
+    std::cout << fmt::format("V5 two-phase dam break (L0 {} mm, c0 15 m/s, 0-0.2 s{}):\n", 1e3 * L0,
+                             extra.empty() ? "" : ", " + extra)
+              << table.str()
               << fmt::format("V5: water front vs Martin & Moyce dry-bed surge (same column): RMS relative difference "
                              "{:.1f}% over {} times\n",
                              100 * rms, compared)
