@@ -96,6 +96,21 @@ std::shared_ptr<const solver::OutflowBoundary> outflowBoundary(const SimulationC
     return b;
 }
 
+namespace {
+// FNV-1a (64 bit) over a wall's node coordinates, triangles and part indices: a wall moved,
+// reshaped or re-meshed between a checkpoint and its resume changes it.
+std::uint64_t geometryDigest(const solver::TriangleSurface& s) {
+    std::uint64_t h = 14695981039346656037ull;
+    auto bytes = [&](const void* p, std::size_t n) {
+        for (std::size_t k = 0; k < n; ++k) h = (h ^ static_cast<const unsigned char*>(p)[k]) * 1099511628211ull;
+    };
+    bytes(s.nodes.data(), s.nodes.size() * sizeof(solver::Vec3));
+    bytes(s.triangles.data(), s.triangles.size() * sizeof(s.triangles[0]));
+    bytes(s.part.data(), s.part.size() * sizeof(int));
+    return h;
+}
+}  // namespace
+
 SimulationCase readSimulationCase(const CaseFile& cf, const SimulationInputs& in) {
     const auto& run = runParameters();
     const Key spacing = geometryParameters().key(&solver::SolverConfig::particle_spacing);
@@ -199,7 +214,8 @@ SimulationCase readSimulationCase(const CaseFile& cf, const SimulationInputs& in
     if (terrain) sc.fingerprint += seedingParameters().fingerprint(seeding);
     sc.fingerprint += sc.grains.fingerprint;
     for (const auto& r : sc.rigids) {
-        sc.fingerprint += fmt::format("{} '{}'={}:{} triangles", r.key, r.name, r.type, r.surface.triangles.size());
+        sc.fingerprint += fmt::format("{} '{}'={}:{} triangles:geometry {:016x}", r.key, r.name, r.type,
+                                      r.surface.triangles.size(), geometryDigest(r.surface));
         if (std::isfinite(r.liftedAt)) sc.fingerprint += fmt::format(":lifted_at={:.17g}", r.liftedAt);
         if (r.surface.spinning())
             sc.fingerprint += fmt::format(":spin={:.17g},{:.17g},{:.17g}", r.surface.spinOmega.x(),

@@ -2,6 +2,8 @@
 
 #include <sstream>
 
+#include <fmt/format.h>
+
 #include "solver/io/GrainFields.hpp"
 #include "solver/io/Hdf5.hpp"
 #include "solver/io/ParticleFields.hpp"
@@ -128,30 +130,41 @@ GrainCheckpoint readGrains(const hdf5::Group& root) {
 
 void writeCheckpoint(const std::filesystem::path& file, const Particles& particles, const Checkpoint& c) {
     const std::filesystem::path tmp = file.string() + ".tmp";
-    {
+    try {
         hdf5::File f = hdf5::File::create(tmp);
-        const hdf5::Group& root = f.root();
-        root.setAttribute("part_names", joinLines(c.partNames));
-        root.setAttribute("material_names", joinLines(c.materialNames));
-        root.setAttribute("fingerprint", c.fingerprint);
-        const std::size_t n = particles.size();
-        const hdf5::Group pg = root.createGroup("particles");
-        forEachParticleField(particles, [&](const char* name, const auto& field) {
-            using T = typename std::decay_t<decltype(field)>::value_type;
-            constexpr int k = componentsOf<T>();
-            pg.write(name, reinterpret_cast<const typename Scalar<T>::type*>(field.data()), {n, k > 1 ? std::size_t(k) : 0});
-        });
-        const hdf5::Group sg = root.createGroup("state");
-        sg.setAttribute("time", c.state.time);
-        sg.setAttribute("step", c.state.step);
-        sg.setAttribute("wall_impulse", std::vector<double>(c.state.wallImpulse.data(), c.state.wallImpulse.data() + 3));
-        sg.write("part_forces", reinterpret_cast<const double*>(c.state.partForces.data()), {c.state.partForces.size(), 3});
-        writeOutflow(sg, c.state.outflow);
-        sg.setAttribute("contact_step", c.state.contactStep);
-        const hdf5::Group rg = root.createGroup("run");
-        for (const auto& [name, values] : c.run) rg.write(name, values);
-        if (c.grains) writeGrains(root, *c.grains);
+        {  // the groups closed before the file, so that its close writes everything and reports a failure
+            const hdf5::Group& root = f.root();
+            root.setAttribute("part_names", joinLines(c.partNames));
+            root.setAttribute("material_names", joinLines(c.materialNames));
+            root.setAttribute("fingerprint", c.fingerprint);
+            const std::size_t n = particles.size();
+            const hdf5::Group pg = root.createGroup("particles");
+            forEachParticleField(particles, [&](const char* name, const auto& field) {
+                using T = typename std::decay_t<decltype(field)>::value_type;
+                constexpr int k = componentsOf<T>();
+                pg.write(name, reinterpret_cast<const typename Scalar<T>::type*>(field.data()), {n, k > 1 ? std::size_t(k) : 0});
+            });
+            const hdf5::Group sg = root.createGroup("state");
+            sg.setAttribute("time", c.state.time);
+            sg.setAttribute("step", c.state.step);
+            sg.setAttribute("wall_impulse", std::vector<double>(c.state.wallImpulse.data(), c.state.wallImpulse.data() + 3));
+            sg.write("part_forces", reinterpret_cast<const double*>(c.state.partForces.data()), {c.state.partForces.size(), 3});
+            writeOutflow(sg, c.state.outflow);
+            sg.setAttribute("contact_step", c.state.contactStep);
+            const hdf5::Group rg = root.createGroup("run");
+            for (const auto& [name, values] : c.run) rg.write(name, values);
+            if (c.grains) writeGrains(root, *c.grains);
+        }
         f.close();
+        // Read it back before it replaces the last good one.
+        Particles check;
+        readCheckpoint(tmp, check);
+    } catch (const std::exception& e) {
+        std::error_code ignored;
+        std::filesystem::remove(tmp, ignored);
+        throw hdf5::Error(fmt::format("{}: the checkpoint could not be written ({}); the previous checkpoint, if any, "
+                                      "is kept",
+                                      file.string(), e.what()));
     }
     std::filesystem::rename(tmp, file);
 }

@@ -285,6 +285,12 @@ File File::openReadOnly(const std::filesystem::path& path) {
 void File::close() {
     root_ = Group(Handle(), name_, "/");
     if (file_.id() >= 0) {
+        // Flush first: with a group or dataset of the file still open H5Fclose only marks the
+        // file for closing, and a write that fails later (a full disk) is never reported.
+        if (H5Fflush(file_.id(), H5F_SCOPE_GLOBAL) < 0) {
+            H5Fclose(file_.release());
+            fail(name_, "cannot write the file (disk full?)");
+        }
         const herr_t s = H5Fclose(file_.release());  // forgotten even if closing failed
         if (s < 0) fail(name_, "cannot close (flush) the file");
     }

@@ -291,6 +291,11 @@ TEST_CASE("simulate: --resume of a checkpoint written for other physics names th
                               Catch::Contains("material[0].gamma: 7 in the checkpoint, 6 now") &&
                               Catch::Contains("simulate.cfl: 0.25 in the checkpoint, 0.2 now") &&
                               Catch::Contains("only simulate.end_time"));
+    // A wall moved (its triangle count the same): its geometry differs.
+    const Run moved = simulate(caseFile("hydrostatic2d"), dir / "out", with({"--set", "rigid[0].max=[0.6, 0.0, 2.0]", "--resume"}));
+    INFO(moved.log);
+    CHECK(moved.exitCode == 2);
+    CHECK_THAT(moved.log, Catch::Contains("rigid[0] 'box'") && Catch::Contains("geometry"));
     // Run control may change: a later end time continues the same run.
     const Run longer = simulate(caseFile("hydrostatic2d"), dir / "out",
                                 with({"--set", "simulate.end_time=0.06", "--set", "simulate.threads=2", "--resume"}));

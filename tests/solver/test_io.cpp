@@ -2,6 +2,10 @@
 // datasets that exist with the stated shapes, checkpoint -> resume continues
 // bit-identically, the probes file continues cleanly, HDF5 errors name the file.
 #include <catch2/catch.hpp>
+#include <csignal>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <cstring>
 #include <fstream>
@@ -232,6 +236,49 @@ TEST_CASE("io: checkpoint then resume is bit-identical to an uninterrupted run",
     CHECK(second.partForces() == whole.partForces());
     // The run moved: the comparison is not between two copies of the initial state.
     CHECK(whole.particles().v[0].norm() > 0.0);
+}
+
+TEST_CASE("io: a checkpoint that cannot be written (a full disk) fails clearly and keeps the last good one", "[io]") {
+    // The disk filling up, without root: a child process whose files may not grow past a limit
+    // (RLIMIT_FSIZE; SIGXFSZ ignored, so the write fails with EFBIG as on ENOSPC): 16 kB.
+    test::ScratchDir dir("io-ckpt-full");
+    const auto file = dir / "checkpoint.h5";
+    Solver s = filledDamBreak();
+    for (int k = 0; k < 5; ++k) s.step();
+    const io::Checkpoint c{s.state(), s.partNames(), {"water"}, "fp", {}};
+    io::writeCheckpoint(file, s.particles(), c);
+    const auto goodSize = std::filesystem::file_size(file);
+    REQUIRE(goodSize > 16 * 1024);  // the limit below is smaller than a checkpoint
+    auto bytes = [](const std::filesystem::path& f) {
+        std::ifstream in(f, std::ios::binary);
+        return std::string(std::istreambuf_iterator<char>(in), {});
+    };
+    const std::string good = bytes(file);
+    for (int k = 0; k < 5; ++k) s.step();
+    const io::Checkpoint later{s.state(), s.partNames(), {"water"}, "fp", {}};
+    const pid_t pid = fork();
+    if (pid == 0) {
+        std::signal(SIGXFSZ, SIG_IGN);
+        const rlimit limit{16 * 1024, 16 * 1024};
+        setrlimit(RLIMIT_FSIZE, &limit);
+        int code = 3;  // the write "succeeded"
+        try {
+            io::writeCheckpoint(file, s.particles(), later);
+        } catch (const io::hdf5::Error& e) {
+            code = std::string(e.what()).find("could not be written") != std::string::npos ? 0 : 4;
+        } catch (...) {
+            code = 5;
+        }
+        _exit(code);
+    }
+    int status = 0;
+    REQUIRE(waitpid(pid, &status, 0) == pid);
+    REQUIRE(WIFEXITED(status));  // no crash
+    CHECK(WEXITSTATUS(status) == 0);
+    CHECK(bytes(file) == good);  // the last good checkpoint, untouched
+    CHECK_FALSE(std::filesystem::exists(file.string() + ".tmp"));
+    Solver resumed = damBreakSolver();
+    CHECK(io::readCheckpoint(file, resumed.particles()).state.step == 5);
 }
 
 TEST_CASE("io: probes file continues after the checkpoint step", "[io]") {
