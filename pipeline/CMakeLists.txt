@@ -26,3 +26,4 @@ add_library(sabo::pipeline ALIAS sabo_pipeline)
 
 add_executable(pipeline main.cpp)
 target_link_libraries(pipeline PRIVATE sabo::pipeline CLI11::CLI11 spdlog::spdlog fmt::fmt OpenMP::OpenMP_CXX sabo_warnings)
+target_compile_definitions(pipeline PRIVATE SABO_VERSION="${PROJECT_VERSION}")

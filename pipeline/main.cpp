@@ -80,6 +80,7 @@ int main(int argc, char** argv) {
     sleepAtOpenMpBarriers(argv);
     CLI::App app{"sabo: debris-flow pipeline — build-terrain, simulate, analyse"};
     app.require_subcommand(1);
+    app.fallthrough();  // the subcommands made below inherit it: -v after the subcommand too
     bool verbose = false;
     app.add_flag("-v,--verbose", verbose, "Debug logging");
 
@@ -105,7 +106,15 @@ int main(int argc, char** argv) {
                            "Analyse DIR/simulate-NAME (default: the base run DIR/simulate) into DIR/analyse-NAME");
     auto* schema = app.add_subcommand("schema", "Print the case-file reference (Markdown)");
 
-    CLI11_PARSE(app, argc, argv);
+    app.set_version_flag("--version", "sabo " SABO_VERSION);
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::ParseError& e) {
+        // --help and --version exit 0; a bad command line is bad input: exit 2 (CLI11's own
+        // codes are 105-109), its message on stderr.
+        const int rc = app.exit(e);
+        return rc == 0 ? 0 : 2;
+    }
     spdlog::set_pattern("%H:%M:%S %^%l%$ %v");
     spdlog::set_level(verbose ? spdlog::level::debug : spdlog::level::info);
 

@@ -76,29 +76,52 @@ Frame seededGrainFrame(const h5::Group& g, Vec2 origin, const std::string& where
 
 }  // namespace
 
+namespace {
+// A snapshot that cannot be read is bad input to analyse (exit 2), not a failure of it.
+template <class Read>
+auto readOrExplain(const fs::path& file, Read read) {
+    try {
+        return read(file);
+    } catch (const h5::Error& e) {
+        throw InputError(fmt::format("{}: cannot read this snapshot ({}); run simulate again to rewrite it",
+                                     file.string(), e.what()));
+    }
+}
+// A position that is not a number is a damaged file, not material that left the model.
+void requireFinite(const fs::path& file, const char* what, std::int64_t id, const solver::Vec3& x) {
+    if (!(std::isfinite(x.x()) && std::isfinite(x.y()) && std::isfinite(x.z())))
+        throw InputError(fmt::format("{}: {} {} has the position ({}, {}, {}), not a number; run simulate again",
+                                     file.string(), what, id, x.x(), x.y(), x.z()));
+}
+}  // namespace
+
 Frame SimulateRun::particles(std::size_t index) const {
-    const auto s = solver::io::readSnapshot(particleSnapshots.at(index));
+    const auto s = readOrExplain(particleSnapshots.at(index), solver::io::readSnapshot);
     const auto& P = s.particles;
     Frame f;
     f.time = s.time;
     f.outflow = s.outflow;
-    for (std::size_t i = 0; i < P.size(); ++i)
+    for (std::size_t i = 0; i < P.size(); ++i) {
+        requireFinite(particleSnapshots.at(index), "particle", P.id[i], P.x[i]);
         f.add({P.x[i].x() + origin.x, P.x[i].y() + origin.y}, P.x[i].z(), P.v[i].norm(), P.m[i], s.volume[i], 0.0,
               P.id[i]);
+    }
     f.fluidFraction = P.eps;
     return f;
 }
 
 Frame SimulateRun::grains(std::size_t index) const {
     if (grainsSimulated()) {
-        const auto s = solver::io::readGrainSnapshot(grainSnapshots.at(index));
+        const auto s = readOrExplain(grainSnapshots.at(index), solver::io::readGrainSnapshot);
         const auto& G = s.grains;
         Frame f;
         f.time = s.time;
         f.outflow = s.outflow;
-        for (std::size_t i = 0; i < G.size(); ++i)
+        for (std::size_t i = 0; i < G.size(); ++i) {
+            requireFinite(grainSnapshots.at(index), "grain", G.id[i], G.x[i]);
             f.add({G.x[i].x() + origin.x, G.x[i].y() + origin.y}, G.x[i].z(), G.v[i].norm(), G.m[i],
                   solver::dem::sphereVolume(G.radius[i]), G.radius[i], G.id[i]);
+        }
         return f;
     }
     if (seededGrains.empty()) return {};
@@ -144,6 +167,13 @@ SimulateRun openSimulateRun(const fs::path& outDir, const std::string& scenario,
                                      r.particleSnapshots.size()));
     if (fs::is_regular_file(r.dir / "grains.h5")) r.seededGrains = r.dir / "grains.h5";
     r.probes = ProbeTable::read(r.dir / kProbesFile);
+    if (r.summary.contains("probe_rows")) {  // runs before it did not count them
+        const auto rows = r.summary["probe_rows"].get<std::size_t>(), have = r.probes.column("time_s").size();
+        if (rows != have)
+            throw InputError(fmt::format("{}: {} rows, but the run wrote {} (summary.json: probe_rows): the file was cut "
+                                         "or changed; run simulate again",
+                                         (r.dir / kProbesFile).string(), have, rows));
+    }
     return r;
 }
 

@@ -34,6 +34,7 @@
 #include "pipeline/simulate/TerrainSimulate.hpp"
 #include "solver/io/Checkpoint.hpp"
 #include "solver/io/GrainSnapshot.hpp"
+#include "solver/io/Hdf5.hpp"
 #include "solver/io/Probes.hpp"
 #include "solver/io/Snapshot.hpp"
 #include "solver/io/Walls.hpp"
@@ -131,6 +132,16 @@ std::string changesSince(const io::Checkpoint& c, const SimulationCase& sc, cons
     std::string out = fmt::format("{}", fmt::join(changes.begin(), changes.begin() + shown, "; "));
     if (shown < changes.size()) out += fmt::format("; and {} more", changes.size() - shown);
     return out;
+}
+
+// Rows of a probes file (its lines but the header, blank ones aside).
+std::size_t countProbeRows(const fs::path& file) {
+    std::ifstream in(file);
+    std::string line;
+    std::size_t rows = 0;
+    for (bool header = true; std::getline(in, line); header = false)
+        if (!header && !line.empty()) ++rows;
+    return rows;
 }
 
 }  // namespace
@@ -287,7 +298,15 @@ int simulate(const CaseFile& cf, const SimulateOptions& o) {
     };
 
     if (o.resume) {
-        const io::Checkpoint c = io::readCheckpoint(resumeFrom, solver.particles());
+        const io::Checkpoint c = [&] {
+            try {
+                return io::readCheckpoint(resumeFrom, solver.particles());
+            } catch (const solver::io::hdf5::Error& e) {  // a damaged file is bad input: say what to do
+                throw InputError(fmt::format("--resume: the checkpoint {} cannot be read ({}); remove {} to start the "
+                                             "run afresh",
+                                             resumeFrom.string(), e.what(), resumeFrom.parent_path().string()));
+            }
+        }();
         if (c.fingerprint != sc.fingerprint || c.partNames != solver.partNames() || c.materialNames != materialNames)
             throw InputError(fmt::format("{}: --resume: the checkpoint {} was written for different physics, walls or "
                                          "materials ({}); only {} may change between runs",
@@ -450,6 +469,7 @@ int simulate(const CaseFile& cf, const SimulateOptions& o) {
         {"max_speed_time_s", maxSpeedAt},
         {"max_mach", maxSpeed / c0Min},
         {"end_time_s", solver.time()},
+        {"probe_rows", countProbeRows(dir / kProbesFile)},  // analyse refuses a probes.csv cut short
         {"stopped_at_rest", atRest},
         {"steps", solver.stepCount()},
         {"mean_step_s", solver.stepCount() > 0 ? solver.time() / double(solver.stepCount()) : 0.0},

@@ -18,6 +18,7 @@
 #include <cmath>
 #include <fstream>
 #include <iostream>
+#include <limits>
 #include <numbers>
 
 using namespace sabo;
@@ -381,6 +382,58 @@ TEST_CASE("analyse rejects bad input with the file, what and what is expected", 
         CHECK(gap.exitCode == 2);
         CHECK_THAT(gap.output, Catch::Contains("particles_000001.h5 is missing"));
         CHECK_FALSE(fs::exists(copy / "analyse"));
+    }
+    SECTION("damaged run files: a probes.csv cut at a row, a position that is not a number, a snapshot that is not HDF5") {
+        auto copyRun = [&](const std::string& name) {
+            const fs::path copy = f.dir / name;
+            fs::remove_all(copy);
+            fs::create_directories(copy);
+            fs::copy(f.out / "terrain", copy / "terrain", fs::copy_options::recursive);
+            fs::copy(f.out / "simulate", copy / "simulate", fs::copy_options::recursive);
+            return copy;
+        };
+        auto analyseCopy = [&](const fs::path& copy) {
+            return runPipeline("analyse --case " + f.caseFile.string() + " --out " + copy.string(), copy.string() + ".log");
+        };
+        {  // the last two rows gone: a shorter force history that looks complete
+            const fs::path copy = copyRun("cut");
+            const fs::path probes = copy / "simulate/probes.csv";
+            std::ifstream in(probes);
+            std::vector<std::string> lines;
+            for (std::string line; std::getline(in, line);) lines.push_back(line);
+            in.close();
+            REQUIRE(lines.size() > 3);
+            // The row count simulate records (this fixture's run is written by hand).
+            nlohmann::json summary = nlohmann::json::parse(std::ifstream(copy / "simulate/summary.json"));
+            summary["probe_rows"] = lines.size() - 1;
+            std::ofstream(copy / "simulate/summary.json") << summary.dump(2);
+            std::ofstream out(probes);
+            for (std::size_t k = 0; k + 2 < lines.size(); ++k) out << lines[k] << "\n";
+            out.close();
+            const auto r = analyseCopy(copy);
+            CHECK(r.exitCode == 2);
+            CHECK_THAT(r.output, Catch::Contains("probes.csv") && Catch::Contains(fmt::format("{} rows", lines.size() - 3)) &&
+                                     Catch::Contains("probe_rows"));
+            CHECK_FALSE(fs::exists(copy / "analyse"));
+        }
+        {  // a NaN position: not material that left the model
+            const fs::path copy = copyRun("nan");
+            const fs::path snap = copy / "simulate/snapshots/particles_000001.h5";
+            solver::io::Snapshot sn = solver::io::readSnapshot(snap);
+            REQUIRE(sn.particles.size() > 0);
+            sn.particles.x[0].x() = std::numeric_limits<double>::quiet_NaN();
+            solver::io::writeSnapshot(snap, sn.particles, sn.time, sn.step, sn.dim, sn.materialNames, sn.volume, sn.outflow);
+            const auto r = analyseCopy(copy);
+            CHECK(r.exitCode == 2);
+            CHECK_THAT(r.output, Catch::Contains("particles_000001.h5") && Catch::Contains("not a number"));
+        }
+        {  // a snapshot overwritten with other bytes
+            const fs::path copy = copyRun("garbage");
+            std::ofstream(copy / "simulate/snapshots/particles_000001.h5") << "not an HDF5 file";
+            const auto r = analyseCopy(copy);
+            CHECK(r.exitCode == 2);
+            CHECK_THAT(r.output, Catch::Contains("particles_000001.h5") && Catch::Contains("run simulate again"));
+        }
     }
     SECTION("a reached structure that is not in the zones") {
         const auto r = f.analyse("--set 'analyse.field.structures_reached=[\"kindergarten\"]'");

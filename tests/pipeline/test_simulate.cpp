@@ -273,6 +273,42 @@ TEST_CASE("simulate: stop_at_rest ends a run at rest early, never a flowing one"
     CHECK(moving["end_time_s"].get<double>() >= 0.04);
 }
 
+TEST_CASE("command line: --version, bad arguments exit 2, -v after the subcommand", "[simulate]") {
+    test::ScratchDir dir("cli");
+    const Run version = finish(start({"--version"}, dir / "version.log"), dir / "version.log");
+    CHECK(version.exitCode == 0);
+    CHECK_THAT(version.log, Catch::Contains("sabo 0."));
+    for (const std::vector<std::string>& bad : std::vector<std::vector<std::string>>{
+             {"bogus"}, {"simulate"}, {"simulate", "--case", "no/such/file.toml"}, {"simulate", "--frobnicate"}}) {
+        const Run r = finish(start(bad, dir / "bad.log"), dir / "bad.log");
+        INFO(fmt::format("{}", fmt::join(bad, " ")) << "\n" << r.log);
+        CHECK(r.exitCode == 2);
+    }
+    const Run verbose = simulate(caseFile("hydrostatic2d"), dir / "v",
+                                 {"-v", "--set", "simulate.particle_spacing=0.1", "--set", "simulate.end_time=0.001"});
+    INFO(verbose.log);
+    CHECK(verbose.exitCode == 0);
+    CHECK_THAT(verbose.log, Catch::Contains("debug"));
+}
+
+TEST_CASE("simulate: --resume of a damaged checkpoint exits 2 and says what to do", "[simulate]") {
+    test::ScratchDir dir("sim-resume-damaged");
+    const std::vector<std::string> column = {"--set", "simulate.particle_spacing=0.05", "--set", "simulate.end_time=0.05"};
+    std::vector<std::string> stopArgs = column;
+    stopArgs.insert(stopArgs.end(), {"--stop-at", "0.02"});
+    const Run stop = simulate(caseFile("hydrostatic2d"), dir / "out", stopArgs);
+    REQUIRE(stop.exitCode == 130);
+    const fs::path checkpoint = dir / "out/simulate.partial/checkpoint.h5";
+    REQUIRE(fs::exists(checkpoint));
+    fs::resize_file(checkpoint, fs::file_size(checkpoint) / 2);  // cut in half
+    std::vector<std::string> resumeArgs = column;
+    resumeArgs.push_back("--resume");
+    const Run r = simulate(caseFile("hydrostatic2d"), dir / "out", resumeArgs);
+    INFO(r.log);
+    CHECK(r.exitCode == 2);
+    CHECK_THAT(r.log, Catch::Contains("checkpoint.h5 cannot be read") && Catch::Contains("to start the run afresh"));
+}
+
 TEST_CASE("simulate: --resume of a checkpoint written for other physics names the keys that differ", "[simulate]") {
     test::ScratchDir dir("sim-resume-other");
     const std::vector<std::string> column = {"--set", "simulate.particle_spacing=0.05", "--set", "simulate.end_time=0.05"};
