@@ -34,6 +34,24 @@ json boxJson(const BoundingBox& b) { return {b.xmin, b.ymin, b.xmax, b.ymax}; }
 
 // Terrain CRS: the case's (projected: its declaration checks), else the points' own, else
 // (geographic points) their UTM zone.
+// Points in degrees declared as UTM metres, or metres declared as degrees: said plainly here,
+// not as an empty grid later. A UTM easting is never within +-180 m of 0 (the zones span
+// 166-834 km), nor are latitudes beyond 90 or longitudes beyond 180 degrees.
+void checkCoordinateKind(const CaseFile& cf, const PointCloud& cloud, const PointStats& stats, const std::string& source) {
+    const BoundingBox& b = stats.bounds;
+    const std::string pointsCrs = terrainParameters().key(&TerrainSettings::pointsCrs).name();
+    const std::string range = fmt::format("x {:.6g}..{:.6g}, y {:.6g}..{:.6g}", b.xmin, b.xmax, b.ymin, b.ymax);
+    const bool degreesLike = b.xmin >= -180 && b.xmax <= 180 && b.ymin >= -90 && b.ymax <= 90;
+    if (cloud.crs.isProjected() && cloud.crs.name().find("UTM") != std::string::npos && degreesLike)
+        throw InputError(fmt::format("{}: the points look like degrees ({}) but are declared in {} ({}, metres); set "
+                                     "{} to their geographic CRS (e.g. EPSG:4326, EPSG:6668) in {}",
+                                     source, range, cloud.crs.label(), cloud.crs.name(), pointsCrs, cf.file().string()));
+    if (cloud.crs.isGeographic() && !degreesLike)
+        throw InputError(fmt::format("{}: the points look like projected metres ({}) but are declared in {} ({}, "
+                                     "degrees); set {} to their projected CRS (e.g. a UTM zone) in {}",
+                                     source, range, cloud.crs.label(), cloud.crs.name(), pointsCrs, cf.file().string()));
+}
+
 Crs terrainCrs(const CaseFile& cf, const TerrainSettings& s, const PointCloud& cloud, const PointStats& stats) {
     const Key key = terrainParameters().key(&TerrainSettings::crs);
     if (!s.crs.empty()) return Crs::fromUserInput(s.crs, cf.where(key.name()));
@@ -115,6 +133,7 @@ void buildTerrain(const CaseFile& cf, const BuildTerrainOptions& options) {
     PointCloud cloud = readPoints(pointsPath, readOptions);
     if (!ts.bounds) checkOutliers(cloud, pointsPath.string());
     const PointStats raw = cleanPoints(cloud, readOptions.nodata, pointsPath.string());
+    checkCoordinateKind(cf, cloud, raw, pointsPath.string());
     const Crs crs = terrainCrs(cf, ts, cloud, raw);
     cloud = toCrs(std::move(cloud), crs);
     const PointStats stats = cleanPoints(cloud, std::nullopt, pointsPath.string());

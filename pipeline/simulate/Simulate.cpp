@@ -49,12 +49,26 @@ namespace dem = solver::dem;
 
 namespace {
 
-// The one global: a signal handler may only set a flag. A second signal while the
-// checkpoint is written ends the process at once (the previous checkpoint stays intact:
-// checkpoints are written under a temporary name).
-volatile std::sig_atomic_t gStopSignal = 0;
+// The globals: a signal handler may only set flags (and write(2)). The first signal stops the
+// run at the end of its step, which then writes a checkpoint; a second one says so and that a
+// third quits without it (impatient users pressed twice and lost a run that had no checkpoint
+// yet); the third ends the process at once (the previous checkpoint, if any, stays intact:
+// checkpoints are written under a temporary name and renamed).
+volatile std::sig_atomic_t gStopSignal = 0, gSignals = 0, gHaveCheckpoint = 0;
 extern "C" void onStopSignal(int sig) {
-    if (gStopSignal) std::_Exit(128 + sig);
+    gSignals = gSignals + 1;
+    if (gSignals >= 3) std::_Exit(128 + sig);
+    if (gSignals == 2) {
+        static const char withOne[] =
+            "\nsimulate: writing the checkpoint to continue from; press Ctrl-C once more to quit without it "
+            "(the previous checkpoint stays)\n";
+        static const char none[] =
+            "\nsimulate: writing the checkpoint to continue from; press Ctrl-C once more to quit without it "
+            "(there is no checkpoint yet: nothing could be resumed)\n";
+        if (gHaveCheckpoint) (void)!::write(STDERR_FILENO, withOne, sizeof withOne - 1);
+        else (void)!::write(STDERR_FILENO, none, sizeof none - 1);
+        return;
+    }
     gStopSignal = sig;
 }
 
@@ -62,6 +76,8 @@ class StopSignals {
 public:
     StopSignals() {
         gStopSignal = 0;
+        gSignals = 0;
+        gHaveCheckpoint = 0;
         oldInt_ = std::signal(SIGINT, onStopSignal);
         oldTerm_ = std::signal(SIGTERM, onStopSignal);
     }
@@ -173,6 +189,9 @@ int simulate(const CaseFile& cf, const SimulateOptions& o) {
     if (!o.resume && fs::exists(resumeFrom))
         spdlog::warn("simulate: starting afresh; the interrupted run in {} is discarded (--resume continues it)",
                      resumeFrom.parent_path().string());
+    if (fs::exists(o.outDir / stage))
+        spdlog::info("simulate: {} holds an earlier run; it stays until this one completes and replaces it",
+                     (o.outDir / stage).string());
     StagedOutput staged(o.outDir, {stage}, o.resume ? StagedOutput::Start::Continue : StagedOutput::Start::Fresh);
     const fs::path dir = staged.partial(stage);
     io::SnapshotSeries series(dir, sc.config.dim, materialNames);
@@ -246,6 +265,7 @@ int simulate(const CaseFile& cf, const SimulateOptions& o) {
         if (rest) c.run["rest"] = rest->state();
         if (hasGrains) c.grains = io::GrainCheckpoint{grains, run->dem().state(), run->stepCap()};
         io::writeCheckpoint(dir / checkpointName, solver.particles(), c);
+        gHaveCheckpoint = 1;
     };
     auto writeProbe = [&](const solver::StepInfo& s, bool instantaneous) {
         io::ProbeRow row{s.time, s.dt, s.step, std::string(solver::toString(s.criterion)),
@@ -450,6 +470,10 @@ int simulate(const CaseFile& cf, const SimulateOptions& o) {
             spdlog::error("simulate: failed at t = {} s; the partial output and its last checkpoint are kept in {}",
                           solver.time(), dir.string());
         }
+        if (fs::exists(o.outDir / stage))
+            spdlog::warn("simulate: {} is from an earlier run that completed, not from this one (it is replaced "
+                         "only when a run completes); analyse would read that earlier run",
+                         (o.outDir / stage).string());
         throw;
     }
     progress.finish(solver.time(), solver.stepCount());

@@ -1,6 +1,11 @@
 #include "solver/io/Checkpoint.hpp"
 
+#include <cerrno>
+#include <cstring>
 #include <sstream>
+
+#include <fcntl.h>
+#include <unistd.h>
 
 #include <fmt/format.h>
 
@@ -128,6 +133,17 @@ GrainCheckpoint readGrains(const hdf5::Group& root) {
 
 }  // namespace
 
+namespace {
+// fsync a file or a directory; throws hdf5::Error naming it when the system refuses.
+void syncToDisk(const std::filesystem::path& path) {
+    const int fd = ::open(path.c_str(), O_RDONLY);
+    if (fd < 0) throw hdf5::Error(fmt::format("{}: cannot open to sync it to disk ({})", path.string(), std::strerror(errno)));
+    const int rc = ::fsync(fd), err = errno;
+    ::close(fd);
+    if (rc != 0) throw hdf5::Error(fmt::format("{}: cannot sync it to disk ({})", path.string(), std::strerror(err)));
+}
+}  // namespace
+
 void writeCheckpoint(const std::filesystem::path& file, const Particles& particles, const Checkpoint& c) {
     const std::filesystem::path tmp = file.string() + ".tmp";
     try {
@@ -156,9 +172,10 @@ void writeCheckpoint(const std::filesystem::path& file, const Particles& particl
             if (c.grains) writeGrains(root, *c.grains);
         }
         f.close();
-        // Read it back before it replaces the last good one.
+        // Read it back before it replaces the last good one, and have it on the disk first.
         Particles check;
         readCheckpoint(tmp, check);
+        syncToDisk(tmp);
     } catch (const std::exception& e) {
         std::error_code ignored;
         std::filesystem::remove(tmp, ignored);
@@ -167,6 +184,7 @@ void writeCheckpoint(const std::filesystem::path& file, const Particles& particl
                                       file.string(), e.what()));
     }
     std::filesystem::rename(tmp, file);
+    syncToDisk(file.parent_path().empty() ? std::filesystem::path(".") : file.parent_path());  // the rename itself
 }
 
 Checkpoint readCheckpoint(const std::filesystem::path& file, Particles& particles) {

@@ -15,6 +15,10 @@ namespace {
 // exceptions carrying the library's message.
 void silenceLibrary() {
     static const bool done = [] {
+        // No clean-up of HDF5 at exit: every file is closed by its owner, and after a write
+        // that failed (a full disk) the library's own clean-up tried that file again and
+        // crashed the process (exit 139) after the error had been reported.
+        H5dont_atexit();
         H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
         return true;
     }();

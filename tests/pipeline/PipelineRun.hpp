@@ -88,6 +88,20 @@ inline pid_t start(const std::vector<std::string>& args, const fs::path& log) {
     return pid;
 }
 
+// Starts `/bin/sh -c command` (stdout and stderr to `log`), e.g. to run the pipeline under
+// resource limits; returns the child's pid.
+inline pid_t startShell(const std::string& command, const fs::path& log) {
+    const pid_t pid = fork();
+    if (pid == 0) {
+        const int fd = open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+        dup2(fd, 1);
+        dup2(fd, 2);
+        execl("/bin/sh", "sh", "-c", command.c_str(), static_cast<char*>(nullptr));
+        _exit(127);
+    }
+    return pid;
+}
+
 // Waits for the child; one that runs past the deadline (a stalled time step) is killed
 // and reported as exit code -1, so a broken solver fails the test instead of hanging it.
 inline Run finish(pid_t pid, const fs::path& log, int deadlineSeconds = 120) {

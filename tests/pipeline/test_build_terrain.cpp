@@ -229,6 +229,18 @@ TEST_CASE("build-terrain rejects bad input with a clear message and leaves no ou
         c.write();
         expect = "points.xyz:501: point (0, ";
     }
+    SECTION("lon/lat points declared as UTM metres") {
+        for (auto& p : c.points()) p[0] = 129.5 + 1e-5 * (p[0] - kX0), p[1] = 28.4 + 1e-5 * (p[1] - kY0);
+        c.write();
+        expect = "the points look like degrees (x 129.5";
+    }
+    SECTION("UTM points declared as degrees") {
+        const auto file = c.write();
+        std::string text = readText(file);
+        text.replace(text.find("EPSG:32652"), 10, "EPSG:4326");
+        std::ofstream(file) << text;
+        expect = "the points look like projected metres (x 551";
+    }
     SECTION("a z spike") {
         c.points()[400][2] = 1.0e6;
         c.write();

@@ -166,6 +166,40 @@ TEST_CASE("simulate: 2D dam break - stopped and Ctrl-C'd runs resume to the unin
         REQUIRE(again.exitCode == 0);
         checkIdentical(dir / "whole", out);
     }
+
+    // Ctrl-C pressed twice before the first checkpoint (checkpoints only every 1 s here): the
+    // second press says so and the checkpoint is still written (it used to quit at once, with
+    // nothing to resume); the run then resumes to the uninterrupted result.
+    const fs::path out2 = dir / "twice", log2 = dir / "twice.log";
+    std::vector<std::string> args2 = {"simulate", "--case", file.string(), "--out", out2.string(), "--threads", "1",
+                                      "--set", "simulate.checkpoint_interval=1"};
+    args2.insert(args2.end(), tiny.begin(), tiny.end());
+    const pid_t pid2 = start(args2, log2);
+    const auto deadline2 = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+    while (!fs::exists(out2 / "simulate.partial/snapshots/particles_000001.h5") &&
+           std::chrono::steady_clock::now() < deadline2)
+        std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    kill(pid2, SIGTERM);  // two different signals: a second SIGINT sent at once could merge with the first
+    kill(pid2, SIGINT);
+    const Run twice = finish(pid2, log2);
+    INFO(twice.log);
+    if (twice.exitCode == 0) {
+        WARN("the run finished before SIGINT arrived; the double Ctrl-C path was not exercised this time");
+    } else {
+        CHECK(twice.exitCode == 130);
+        CHECK_THAT(twice.log, Catch::Contains("there is no checkpoint yet") && Catch::Contains("checkpoint written"));
+        REQUIRE(fs::exists(out2 / "simulate.partial/checkpoint.h5"));
+        auto resume2 = resumeArgs;
+        resume2.insert(resume2.end(), {"--set", "simulate.checkpoint_interval=1"});
+        const Run again = simulate(file, out2, resume2);
+        INFO(again.log);
+        REQUIRE(again.exitCode == 0);
+        // The same flow (the checkpoint file itself records its other schedule).
+        const auto fa = snapshotFiles(dir / "whole/simulate"), fb = snapshotFiles(out2 / "simulate");
+        REQUIRE(fa.size() == fb.size());
+        for (std::size_t k = 0; k < fa.size(); ++k) CHECK(sameBytes(fa[k], fb[k]));
+        CHECK(sameBytes(dir / "whole/simulate/probes.csv", out2 / "simulate/probes.csv"));
+    }
 }
 
 TEST_CASE("simulate: hydrostatic column and 3D dam break with obstacle (tiny)", "[simulate]") {
@@ -289,6 +323,24 @@ TEST_CASE("command line: --version, bad arguments exit 2, -v after the subcomman
     INFO(verbose.log);
     CHECK(verbose.exitCode == 0);
     CHECK_THAT(verbose.log, Catch::Contains("debug"));
+}
+
+TEST_CASE("simulate: a re-run that fails (the disk full) says the complete folder beside it is the earlier run's",
+          "[simulate]") {
+    test::ScratchDir dir("sim-rerun-fails");
+    const std::vector<std::string> tiny = {"--set", "simulate.particle_spacing=0.05", "--set", "simulate.end_time=0.02"};
+    const Run first = simulate(caseFile("hydrostatic2d"), dir / "out", tiny);
+    REQUIRE(first.exitCode == 0);
+    const std::string summary = readText(dir / "out/simulate/summary.json");
+    // The same run again with files limited to 8 kB (SIGXFSZ ignored: writes fail as on a full disk).
+    std::string command = "trap '' XFSZ; ulimit -f 8; exec " + test::pipelineExe().string() + " simulate --case " +
+                          caseFile("hydrostatic2d").string() + " --out " + (dir / "out").string() + " --threads 1";
+    for (const auto& t : tiny) command += " '" + t + "'";
+    const Run again = finish(startShell(command, dir / "again.log"), dir / "again.log");
+    INFO(again.log);
+    CHECK(again.exitCode == 1);  // the machine failed, not the input; no signal
+    CHECK_THAT(again.log, Catch::Contains("holds an earlier run; it stays until this one completes"));
+    CHECK(readText(dir / "out/simulate/summary.json") == summary);  // the earlier run, untouched
 }
 
 TEST_CASE("simulate: --resume of a damaged checkpoint exits 2 and says what to do", "[simulate]") {
