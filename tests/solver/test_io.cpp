@@ -277,8 +277,16 @@ TEST_CASE("io: a checkpoint that cannot be written (a full disk) fails clearly a
     CHECK(WEXITSTATUS(status) == 0);
     CHECK(bytes(file) == good);  // the last good checkpoint, untouched
     CHECK_FALSE(std::filesystem::exists(file.string() + ".tmp"));
+    // --resume from it continues as an uninterrupted run would.
     Solver resumed = damBreakSolver();
-    CHECK(io::readCheckpoint(file, resumed.particles()).state.step == 5);
+    const io::Checkpoint r = io::readCheckpoint(file, resumed.particles());
+    CHECK(r.state.step == 5);
+    resumed.resume(r.state);
+    Solver whole = filledDamBreak();
+    for (int k = 0; k < 15; ++k) whole.step();
+    for (int k = 0; k < 10; ++k) resumed.step();
+    CHECK(sameParticles(resumed.particles(), whole.particles()));
+    CHECK(resumed.time() == whole.time());
 }
 
 TEST_CASE("io: probes file continues after the checkpoint step", "[io]") {
