@@ -5,10 +5,9 @@
 // concentration downstream of the gate every 0.01 s, and the water front against Martin &
 // Moyce's (1952) dry-bed surge of the same column (a = 0.05 m, height 2a; docs/validation.md V2):
 // the only digitised reference we hold -- docs/validation.md gives no V5 curves.
-// Known (see the report of issue 4): with buoyancy on, the surge outruns both the data and
-// Ritter's bound, because the fluid also fills the grains' volume and takes the buoyancy's
-// reaction (docs/physics.md 4 has no porosity in the SPH equations); with coupling.buoyancy =
-// false the water front follows the uncoupled one.
+// Known: at this coarse L0 the surge outruns both the data and Ritter's bound; at the study's
+// L0 2 mm it runs 8-10 % ahead of Martin & Moyce with either coupling model, under Ritter's bound
+// (docs/validation.md V5): the excess is the resolution's.
 // With SABO_VALIDATION_OUT=DIR the table goes to DIR/v5_two_phase.csv
 // (scripts/v5-two-phase-figure plots it). Report runs: SABO_V5_L0 (m, default 0.005) and
 // SABO_V5_SET="key=value;..." (more --set options, e.g. coupling.model); the run's deadline
