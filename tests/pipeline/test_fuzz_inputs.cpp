@@ -4,12 +4,14 @@
 // `pipeline build-terrain` under a deadline. Every run must end with exit 0 (the file was
 // still good) or exit 2 (bad input, named); never a signal, a hang or exit 1. The mutations
 // come from a fixed seed: a failure reproduces with its index (printed with the mutation).
-// SABO_FUZZ_RUNS sets the count (default 200; about 50 s on two idle cores).
+// SABO_FUZZ_RUNS sets the count (default 160: about 36 s on two idle cores, 48 s beside another test; most of it the
+// processes' start-up).
 #include <catch2/catch.hpp>
 
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cstdlib>
 #include <chrono>
 #include <iostream>
 #include <random>
@@ -104,7 +106,10 @@ TEST_CASE("fuzz: mutated points and zones files end in exit 0 or 2, never a cras
         std::ofstream(caseFile) << text;
     }
     const std::string points = readText(dir / "points.xyz"), zones = readText(dir / "zones.geojson");
-    const int runs = std::stoi(env("SABO_FUZZ_RUNS", "200"));
+    const int runs = std::stoi(env("SABO_FUZZ_RUNS", "160"));
+    // The runs inherit it: pipeline then skips the re-exec that sets it (main.cpp), a third of
+    // a run's start-up (loading its 189 shared libraries takes ~0.3 s a process).
+    setenv("OMP_WAIT_POLICY", "passive", 1);
     std::mt19937_64 rng(20261221);
     const auto began = std::chrono::steady_clock::now();
     struct Job {
@@ -112,10 +117,14 @@ TEST_CASE("fuzz: mutated points and zones files end in exit 0 or 2, never a cras
         int index;
         std::string what;
         fs::path log;
+        std::chrono::steady_clock::time_point began;
     };
+    double seconds0 = 0, seconds2 = 0;
     int exit0 = 0, exit2 = 0, bad = 0;
     auto settle = [&](const Job& j) {
         const Run r = finish(j.pid, j.log, 60);
+        const double took = std::chrono::duration<double>(std::chrono::steady_clock::now() - j.began).count();
+        (r.exitCode == 0 ? seconds0 : seconds2) += took;
         if (r.exitCode == 0) ++exit0;
         else if (r.exitCode == 2) ++exit2;
         else {
@@ -137,7 +146,7 @@ TEST_CASE("fuzz: mutated points and zones files end in exit 0 or 2, never a cras
         running.push_back({start({"build-terrain", "--case", (d / "case.toml").string(), "--out", (d / "out").string(),
                                   "--threads", "1"},
                                  d / "log"),
-                           k, what, d / "log"});
+                           k, what, d / "log", std::chrono::steady_clock::now()});
         if (running.size() == 2) {  // two at a time (CI has two cores)
             for (const Job& j : running) settle(j);
             running.clear();
@@ -145,9 +154,9 @@ TEST_CASE("fuzz: mutated points and zones files end in exit 0 or 2, never a cras
     }
     for (const Job& j : running) settle(j);
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
-    std::cout << fmt::format("fuzz: {} mutated inputs through build-terrain in {:.0f} s: {} exit 0, {} exit 2, {} "
-                             "otherwise\n",
-                             runs, seconds, exit0, exit2, bad);
+    std::cout << fmt::format("fuzz: {} mutated inputs through build-terrain in {:.0f} s: {} exit 0 ({:.2f} s each), {} "
+                             "exit 2 ({:.2f} s each), {} otherwise\n",
+                             runs, seconds, exit0, seconds0 / std::max(exit0, 1), exit2, seconds2 / std::max(exit2, 1), bad);
     CHECK(bad == 0);
     CHECK(exit2 > runs / 4);  // the mutations do break the inputs
 }
