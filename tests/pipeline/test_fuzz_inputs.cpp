@@ -4,8 +4,8 @@
 // `pipeline build-terrain` under a deadline. Every run must end with exit 0 (the file was
 // still good) or exit 2 (bad input, named); never a signal, a hang or exit 1. The mutations
 // come from a fixed seed: a failure reproduces with its index (printed with the mutation).
-// SABO_FUZZ_RUNS sets the count (default 160: about 36 s on two idle cores, 48 s beside another test; most of it the
-// processes' start-up).
+// SABO_FUZZ_RUNS sets the count (default 160: 43 s beside another test on two cores, most of
+// it the processes' start-up).
 #include <catch2/catch.hpp>
 
 #include <fmt/format.h>
