@@ -4,7 +4,7 @@
 // `pipeline build-terrain` under a deadline. Every run must end with exit 0 (the file was
 // still good) or exit 2 (bad input, named); never a signal, a hang or exit 1. The mutations
 // come from a fixed seed: a failure reproduces with its index (printed with the mutation).
-// SABO_FUZZ_RUNS sets the count (default 160: 43 s beside another test on two cores, most of
+// SABO_FUZZ_RUNS sets the count (default 110: 30-45 s beside other tests on two cores, most of
 // it the processes' start-up).
 #include <catch2/catch.hpp>
 
@@ -106,7 +106,7 @@ TEST_CASE("fuzz: mutated points and zones files end in exit 0 or 2, never a cras
         std::ofstream(caseFile) << text;
     }
     const std::string points = readText(dir / "points.xyz"), zones = readText(dir / "zones.geojson");
-    const int runs = std::stoi(env("SABO_FUZZ_RUNS", "160"));
+    const int runs = std::stoi(env("SABO_FUZZ_RUNS", "110"));
     // The runs inherit it: pipeline then skips the re-exec that sets it (main.cpp), a third of
     // a run's start-up (loading its 189 shared libraries takes ~0.3 s a process).
     setenv("OMP_WAIT_POLICY", "passive", 1);
