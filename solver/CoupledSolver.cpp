@@ -165,10 +165,13 @@ void CoupledSolver::grainFluidForces() {
 void CoupledSolver::updateFluidFraction() {
     if (!locallyAveraged()) return;
     Particles& P = sph_.particles();
-    const Solver& fluid = sph_;
-    coupling::fluidFraction<Solver::maxWallPlanes>(
-        P.x, [&](std::size_t a, mirror_wall::Plane* planes) { return fluid.wallPlanes(a, planes); }, dem_.grains(),
-        grainGrid_, *kernel_, params_.sampling.porosity_min, P.eps);
+    struct Walls {  // the fluid's wall planes and image sets
+        const Solver& fluid;
+        int planes(std::size_t a, mirror_wall::Plane* p) const { return fluid.wallPlanes(a, p); }
+        int imageSets(std::size_t a, unsigned* m) const { return fluid.wallImageSets(a, m); }
+    };
+    coupling::fluidFraction<Solver::maxWallPlanes, Solver::maxWallImageSets>(
+        P.x, Walls{sph_}, dem_.grains(), grainGrid_, *kernel_, params_.sampling.porosity_min, P.eps);
     // The pressure at the new fraction: what the grains sample next, and what a resume, which
     // recomputes it from rho and eps, finds (bit for bit).
     sph_.refreshEquationOfState();

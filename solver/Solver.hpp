@@ -97,8 +97,10 @@ public:
     // first, at most maxWallPlanes); returns how many. setWallReach: a longer search than the
     // images need, for a wider kernel's mirror images (the locally averaged coupling's fluid
     // fraction, h_c > h); set before initialize(). Planes beyond 2h add no image terms.
-    static constexpr int maxWallPlanes = FluidWalls::maxHits;
+    static constexpr int maxWallPlanes = FluidWalls::maxHits, maxWallImageSets = FluidWalls::maxImageSets;
     int wallPlanes(std::size_t i, mirror_wall::Plane* planes) const { return walls_.planes(i, planes); }
+    // The plane sets (masks over wallPlanes) the fluid's mirror images of i use; returns how many.
+    int wallImageSets(std::size_t i, unsigned* masks) const { return walls_.imageSets(i, masks); }
     void setWallReach(double r) { wallReach_ = r; }
     // The locally averaged coupling (docs/physics.md 4b): rho is the apparent density eps rho_f,
     // which jumps by 1/eps at a bed's edge while p does not. The pressure pair then takes the

@@ -26,38 +26,39 @@
 
 namespace sabo::solver::coupling {
 
-// x: the fluid positions; planesOf(a, planes) writes the wall planes near fluid particle a
-// (at most maxPlanes, within 2 h_c) and returns how many; grainGrid: built on grains.x.
-template <int maxPlanes, class PlanesOf>
-void fluidFraction(const std::vector<Vec3>& x, PlanesOf&& planesOf, const dem::Grains& grains,
-                   const CellGrid& grainGrid, const Kernel& kernel, double epsMin, std::vector<double>& eps) {
+// x: the fluid positions; walls.planes(a, planes) writes the wall planes near fluid particle a
+// (within 2 h_c) and returns how many, walls.imageSets(a, masks) the plane sets the fluid's own
+// images use (Solver::wallPlanes, wallImageSets); grainGrid: built on grains.x.
+template <int maxPlanes, int maxSets, class Walls>
+void fluidFraction(const std::vector<Vec3>& x, const Walls& walls, const dem::Grains& grains, const CellGrid& grainGrid,
+                   const Kernel& kernel, double epsMin, std::vector<double>& eps) {
     eps.resize(x.size());
     const double support = kernel.support();
     dem::forEachGrain(x.size(), [&](std::size_t a) {  // over fluid particles: the same dynamic chunks
         double solid = 0.0;
         const Vec3 xa = x[a];
-        grainGrid.forEachNear(grains.x, xa, support, [&](std::uint32_t k, const Vec3&, double r2) {
-            solid = mulAdd(dem::sphereVolume(grains.radius[k]), kernel.W(std::sqrt(r2)), solid);
-        });
-        mirror_wall::Plane planes[maxPlanes];
-        const int count = planesOf(a, planes);
-        for (unsigned mask = 1; mask < (1u << count); ++mask) {
-            bool orthogonal = true;
-            Vec3 mirrored = xa;  // x_a reflected across the planes of mask: |x_a - x_k'| = |mirrored - x_k|
-            for (int p = 0; p < count && orthogonal; ++p) {
-                if (!((mask >> p) & 1u)) continue;
-                for (int q = p + 1; q < count && orthogonal; ++q)
-                    if ((mask >> q) & 1u)
-                        orthogonal = std::abs(planes[p].n.dot(planes[q].n)) < mirror_wall::orthogonalTolerance;
-                mirrored -= (2.0 * planes[p].d) * planes[p].n;
-            }
-            if (!orthogonal) continue;
-            grainGrid.forEachNear(grains.x, mirrored, support, [&](std::uint32_t k, const Vec3&, double) {
-                Vec3 xkImage, shift;  // the image of grain k, if k is in front of every plane of mask
-                if (!mirror_wall::image(planes, mask, xa - grains.x[k], xkImage, shift)) return;
-                const double r = xkImage.norm();
-                if (r < support) solid = mulAdd(dem::sphereVolume(grains.radius[k]), kernel.W(r), solid);
+        auto add = [&](const Vec3& at, const mirror_wall::Plane* planes, unsigned mask) {
+            grainGrid.forEachNear(grains.x, at, support, [&](std::uint32_t k, const Vec3&, double r2) {
+                double r = std::sqrt(r2);
+                if (mask) {  // the image of grain k across the planes of mask, if k is in front of them all
+                    Vec3 xkImage, shift;
+                    if (!mirror_wall::image(planes, mask, xa - grains.x[k], xkImage, shift)) return;
+                    r = xkImage.norm();
+                    if (!(r < support)) return;
+                }
+                solid = mulAdd(dem::sphereVolume(grains.radius[k]), kernel.W(r), solid);
             });
+        };
+        add(xa, nullptr, 0u);
+        mirror_wall::Plane planes[maxPlanes];
+        unsigned masks[maxSets];
+        walls.planes(a, planes);
+        const int sets = walls.imageSets(a, masks);
+        for (int s = 0; s < sets; ++s) {
+            Vec3 mirrored = xa;  // x_a reflected across the planes of the set: |x_a - x_k'| = |mirrored - x_k|
+            for (int p = 0; (masks[s] >> p) != 0u; ++p)
+                if ((masks[s] >> p) & 1u) mirrored -= (2.0 * planes[p].d) * planes[p].n;
+            add(mirrored, planes, masks[s]);
         }
         eps[a] = std::min(1.0, std::max(epsMin, 1.0 - solid));
     });

@@ -65,6 +65,12 @@ public:
         return count;
     }
     bool hasImages(std::size_t i) const { return imageCount_[i] > 0; }
+    // The plane sets i's images are mirrored across (bit k = planes(i)[k]: each plane, and the
+    // mutually orthogonal sets of them); returns how many (at most maxImageSets).
+    int imageSets(std::size_t i, unsigned* masks) const {
+        for (int s = 0; s < imageCount_[i]; ++s) masks[s] = imageMask_[i * maxImageSets + s];
+        return imageCount_[i];
+    }
     // Velocity of the wall behind the mirror image `mask` of i's neighbours (its first
     // plane's hit): zero unless a wall spins (TriangleSurface::spinOmega, docs/validation.md V6).
     Vec3 imageWallVelocity(std::size_t i, unsigned mask) const {

@@ -86,6 +86,13 @@ std::vector<solver::io::Snapshot> checkOutputs(const fs::path& out) {
     return snaps;
 }
 
+// Until a running simulate has written `file` (its first snapshot after t = 0, say), at most 60 s.
+void waitForFile(const fs::path& file) {
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+    while (!fs::exists(file) && std::chrono::steady_clock::now() < deadline)
+        std::this_thread::sleep_for(std::chrono::milliseconds(2));
+}
+
 bool sameBytes(const fs::path& a, const fs::path& b) { return fs::exists(a) && readText(a) == readText(b); }
 
 // Every output file of run b equals run a's, byte for byte (HDF5 without timestamps).
@@ -148,10 +155,7 @@ TEST_CASE("simulate: 2D dam break - stopped and Ctrl-C'd runs resume to the unin
     std::vector<std::string> args = {"simulate", "--case", file.string(), "--out", out.string(), "--threads", "1"};
     args.insert(args.end(), tiny.begin(), tiny.end());
     const pid_t pid = start(args, log);
-    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
-    while (!fs::exists(out / "simulate.partial/snapshots/particles_000001.h5") &&
-           std::chrono::steady_clock::now() < deadline)
-        std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    waitForFile(out / "simulate.partial/snapshots/particles_000001.h5");
     kill(pid, SIGINT);
     const Run interrupted = finish(pid, log);
     INFO(interrupted.log);
@@ -175,10 +179,7 @@ TEST_CASE("simulate: 2D dam break - stopped and Ctrl-C'd runs resume to the unin
                                       "--set", "simulate.checkpoint_interval=1"};
     args2.insert(args2.end(), tiny.begin(), tiny.end());
     const pid_t pid2 = start(args2, log2);
-    const auto deadline2 = std::chrono::steady_clock::now() + std::chrono::seconds(60);
-    while (!fs::exists(out2 / "simulate.partial/snapshots/particles_000001.h5") &&
-           std::chrono::steady_clock::now() < deadline2)
-        std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    waitForFile(out2 / "simulate.partial/snapshots/particles_000001.h5");
     kill(pid2, SIGTERM);  // two different signals: a second SIGINT sent at once could merge with the first
     kill(pid2, SIGINT);
     const Run twice = finish(pid2, log2);
