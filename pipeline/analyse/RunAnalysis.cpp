@@ -21,13 +21,14 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// Material of a frame as deposit particles; `keep` selects, `sign` subtracts.
+// Material of a frame as deposit particles; `keep` selects, `sign` subtracts; `share`, when
+// given, scales each particle's volume (the liquid's share of a slurry particle's).
 void appendDeposit(DepositParticles& d, const Frame& f, double bulkFactor, double sign,
-                   const std::function<bool(std::size_t)>& keep) {
+                   const std::function<bool(std::size_t)>& keep, const std::vector<double>* share = nullptr) {
     for (std::size_t k = 0; k < f.size(); ++k)
         if (keep(k)) {
             d.position.push_back(f.plan[k]);
-            d.volume.push_back(sign * bulkFactor * f.volume[k]);
+            d.volume.push_back(sign * bulkFactor * f.volume[k] * (share ? (*share)[k] : 1.0));
         }
 }
 
@@ -177,15 +178,8 @@ RunAnalysis analyseRun(const TerrainData& terrain, const SimulateRun& run, const
     a.depositCountedOnce = run.locallyAveraged();
     if (a.depositCountedOnce) {
         DepositParticles liquidAtRest, liquid, solidAtRest, solid, before;
-        auto appendLiquid = [&](DepositParticles& d, const std::function<bool(std::size_t)>& keep) {
-            for (std::size_t k = 0; k < slurryEnd.size(); ++k)
-                if (keep(k)) {
-                    d.position.push_back(slurryEnd.plan[k]);
-                    d.volume.push_back(slurryEnd.fluidFraction[k] * slurryEnd.volume[k]);
-                }
-        };
-        appendLiquid(liquidAtRest, resting(slurryEnd));
-        appendLiquid(liquid, everything);
+        appendDeposit(liquidAtRest, slurryEnd, 1.0, 1.0, resting(slurryEnd), &slurryEnd.fluidFraction);
+        appendDeposit(liquid, slurryEnd, 1.0, 1.0, everything, &slurryEnd.fluidFraction);
         appendDeposit(solidAtRest, grainsEnd, 1.0, 1.0, resting(grainsEnd));
         appendDeposit(solid, grainsEnd, 1.0, 1.0, everything);
         appendDeposit(before, grains0, 1.0, 1.0, everything);
