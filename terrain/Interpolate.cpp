@@ -6,6 +6,7 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Interpolation_gradient_fitting_traits_2.h>
 #include <CGAL/Interpolation_traits_2.h>
+#include <CGAL/Triangulation_face_base_with_info_2.h>
 #include <CGAL/Triangulation_vertex_base_with_info_2.h>
 #include <CGAL/interpolation_functions.h>
 #include <CGAL/natural_neighbor_coordinates_2.h>
@@ -43,7 +44,9 @@ namespace {
 // full of co-circular points); constructions (circumcentres, areas) are plain doubles.
 using K = CGAL::Exact_predicates_inexact_constructions_kernel;
 using Vb = CGAL::Triangulation_vertex_base_with_info_2<std::uint32_t, K>;
-using Tds = CGAL::Triangulation_data_structure_2<Vb, CGAL::Triangulation_face_base_2<K>>;
+// A face's info: true when it is peeled off the rim (Impl::peelRim), outside the surface.
+using Fb = CGAL::Triangulation_face_base_with_info_2<bool, K>;
+using Tds = CGAL::Triangulation_data_structure_2<Vb, Fb>;
 using Dt = CGAL::Delaunay_triangulation_2<K, Tds>;
 using Point = K::Point_2;
 using Vector = K::Vector_2;
@@ -80,6 +83,7 @@ struct SurfaceInterpolator::Impl {
     Crs crs;
 
     void fitGradients();
+    void peelRim();
     Vector planeGradient(VH v) const;
     std::optional<double> eval(const Point& p, InterpolationMethod m, Query& q) const;
     double barycentric(FH f, const Point& p) const;
@@ -105,12 +109,14 @@ std::optional<double> SurfaceInterpolator::Impl::eval(const Point& p, Interpolat
     q.hint = f;
     if (lt == Dt::OUTSIDE_CONVEX_HULL || lt == Dt::OUTSIDE_AFFINE_HULL) return std::nullopt;
     if (lt == Dt::VERTEX) return z[f->vertex(li)->info()];
+    auto outside = [&](FH g) { return dt.is_infinite(g) || g->info(); };
     bool onHull = false;
-    if (lt == Dt::EDGE) {  // edge (f, li): on the hull when either side is infinite
+    if (lt == Dt::EDGE) {  // edge (f, li): on the rim when either side is outside
         const FH g = f->neighbor(li);
-        onHull = dt.is_infinite(f) || dt.is_infinite(g);
-        if (dt.is_infinite(f)) f = g;
+        onHull = outside(f) || outside(g);
+        if (outside(f)) f = g;
     }
+    if (outside(f)) return std::nullopt;  // in a face peeled off the rim
     // On the hull, every method reduces to linear interpolation along the edge.
     if (m == InterpolationMethod::Linear || onHull) return barycentric(f, p);
 
@@ -182,6 +188,49 @@ void SurfaceInterpolator::Impl::fitGradients() {
         if (!fitted[v->info()]) grad[v->info()] = planeGradient(v);
 }
 
+// The convex hull of survey points is not the surveyed area: where the points along an edge
+// of the survey are not quite in line, the hull joins the outermost ones by edges hundreds of
+// metres long, and the slivers under those edges mix heights from far apart (at Yohutagawa
+// the DEM's last row differed from the one above by a median 3.6 m, 0.2 m inside). A rim face
+// is peeled (no value) when it is exposed, across an edge longer than peelFactor times the
+// median edge, to the outside or to a face already peeled; the peel stops at short edges, so
+// it follows the survey's own outline and never reaches the long, thin faces between
+// contour lines inside it.
+void SurfaceInterpolator::Impl::peelRim() {
+    constexpr double peelFactor = 4.0;
+    auto length2 = [&](FH f, int i) {
+        const Point& a = f->vertex(dt.cw(i))->point();
+        const Point& b = f->vertex(dt.ccw(i))->point();
+        return CGAL::squared_distance(a, b);
+    };
+    std::vector<double> lengths;
+    for (auto e = dt.finite_edges_begin(); e != dt.finite_edges_end(); ++e)
+        lengths.push_back(length2(e->first, e->second));
+    for (auto f = dt.all_faces_begin(); f != dt.all_faces_end(); ++f) f->info() = false;
+    if (lengths.empty()) return;
+    std::nth_element(lengths.begin(), lengths.begin() + lengths.size() / 2, lengths.end());
+    const double limit2 = peelFactor * peelFactor * lengths[lengths.size() / 2];
+    std::vector<FH> front;
+    auto expose = [&](FH from, int i) {  // the face across edge i of an outside face `from`
+        const FH g = from->neighbor(i);
+        if (dt.is_infinite(g) || g->info() || !(length2(from, i) > limit2)) return;
+        g->info() = true;
+        front.push_back(g);
+    };
+    for (auto f = dt.all_faces_begin(); f != dt.all_faces_end(); ++f)
+        if (dt.is_infinite(f)) expose(f, f->index(dt.infinite_vertex()));
+    while (!front.empty()) {
+        const FH f = front.back();
+        front.pop_back();
+        for (int i = 0; i < 3; ++i) expose(f, i);
+    }
+    // A surface of rim faces only (a handful of far-apart points) keeps them all.
+    bool kept = false;
+    for (auto f = dt.finite_faces_begin(); f != dt.finite_faces_end() && !kept; ++f) kept = !f->info();
+    if (!kept)
+        for (auto f = dt.finite_faces_begin(); f != dt.finite_faces_end(); ++f) f->info() = false;
+}
+
 SurfaceInterpolator::SurfaceInterpolator(const PointCloud& cloud) : impl_(std::make_unique<Impl>()) {
     BoundingBox box;
     for (std::size_t i = 0; i < cloud.size(); ++i)
@@ -206,6 +255,7 @@ SurfaceInterpolator::SurfaceInterpolator(const PointCloud& cloud) : impl_(std::m
             "cannot build a surface from {} points: they do not span an area (need at least 3 "
             "points not on one line)",
             pts.size()));
+    impl_->peelRim();
     impl_->fitGradients();
 }
 

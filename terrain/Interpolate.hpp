@@ -7,7 +7,9 @@
 //  - SibsonC1: Sibson's C1 interpolant with gradients fitted by Sibson's weighted least
 //    squares (Farin 1990; CGAL sibson_c1_interpolation + sibson_gradient_fitting), clamped to
 //    the range of the natural neighbours' values because the C1 term overshoots at breaklines.
-// Outside the convex hull of the points there is no value (nullopt / NaN).
+// Outside the convex hull of the points there is no value (nullopt / NaN), nor in the faces
+// peeled off its rim: those exposed to the outside across an edge longer than 4 times the
+// median edge (the long hull edges that join the outermost points of a survey's edge).
 #include "terrain/Geometry.hpp"
 #include "terrain/Heightfield.hpp"
 #include "terrain/PointCloud.hpp"
@@ -33,9 +35,9 @@ public:
     SurfaceInterpolator(const SurfaceInterpolator&) = delete;
     SurfaceInterpolator& operator=(const SurfaceInterpolator&) = delete;
 
-    // Value at (x, y); nullopt outside the convex hull. Thread-safe (read-only).
+    // Value at (x, y); nullopt outside the convex hull and the peeled rim. Thread-safe (read-only).
     std::optional<double> at(double x, double y, InterpolationMethod m) const;
-    // Cell-centre values on `grid`, NaN outside the hull; OpenMP-parallel over rows, each
+    // Cell-centre values on `grid`, NaN where at() has none; OpenMP-parallel over rows, each
     // thread walking from the previous cell's triangle. The result carries the points' CRS.
     Heightfield grid(const GridSpec& grid, InterpolationMethod m) const;
 

@@ -412,7 +412,7 @@ void requireOnTerrain(const Zone& z, const Heightfield& dem) {
         const Vec2 p = *off;
         throw InputError(fmt::format(
             "{}: point ({:.1f}, {:.1f}) is off the terrain: it is in no valid DEM cell "
-            "(the DEM spans x {:.1f}..{:.1f}, y {:.1f}..{:.1f} in {}, nodata outside the points' hull)",
+            "(the DEM spans x {:.1f}..{:.1f}, y {:.1f}..{:.1f} in {}, nodata outside the points' outline)",
             prefix(z), p.x, p.y, g.xmin, g.xmax(), g.ymin(), g.ymax, dem.crs().label()));
     }
 }

@@ -47,8 +47,8 @@ const ParamGroup<TerrainSettings>& terrainParameters() {
         const Key bounds =
             g.numbers("bounds", &S::bounds,
                       {.unit = "m", .defaultText = "the box of the points' convex hull",
-                       .doc = "DEM extent `[xmin, ymin, xmax, ymax]` in the terrain CRS; cells outside the hull are "
-                              "nodata."});
+                       .doc = "DEM extent `[xmin, ymin, xmax, ymax]` in the terrain CRS; cells outside the hull, "
+                              "or in the slivers peeled off its rim, are nodata."});
         g.number("contour_interval", &S::contourInterval,
                  {.unit = "m", .min = 0, .max = 10000, .minExclusive = true,
                   .doc = "Contour interval of contours.gpkg and the preview."});

@@ -148,18 +148,24 @@ TEST_CASE("interpolation: grid is NaN outside the hull and matches point queries
     for (auto m : kMethods) {
         const Heightfield hf = s.grid(spec, m);
         CHECK(hf.crs().epsg() == 32652);
-        std::size_t mismatched = 0, wrongInside = 0;
+        std::size_t mismatched = 0, validOutside = 0, inside = 0, peeled = 0;
         for (int j = 0; j < spec.ny; ++j)
             for (int i = 0; i < spec.nx; ++i) {
                 const double x = spec.centreX(i), y = spec.centreY(j);
                 const auto v = s.at(x, y, m);
-                if (insideRing(hull, {x, y}) != hf.valid(i, j)) ++wrongInside;
+                const bool in = insideRing(hull, {x, y});
+                if (!in && hf.valid(i, j)) ++validOutside;
+                inside += in;
+                peeled += in && !hf.valid(i, j);
                 if (v.has_value() != hf.valid(i, j) || (v && static_cast<float>(*v) != hf.at(i, j)))
                     ++mismatched;
             }
-        INFO(toString(m));
+        INFO(toString(m) << ": " << peeled << " of " << inside << " cells inside the hull peeled off its rim");
         CHECK(mismatched == 0);
-        CHECK(wrongInside == 0);
+        CHECK(validOutside == 0);
+        // Random points leave a few long hull edges; the peel takes their slivers only.
+        CHECK(peeled > 0);
+        CHECK(double(peeled) < 0.05 * double(inside));
         CHECK(hf.validCount() > 0);
         CHECK(hf.validCount() < static_cast<std::size_t>(spec.nx) * spec.ny);
         CHECK_FALSE(s.at(pb.xmin - 1, pb.ymin - 1, m).has_value());
