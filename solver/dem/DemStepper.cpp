@@ -66,11 +66,14 @@ void DemStepper::initialize() {
     history_.reset(n);
     wallHitPart_.assign(n * maxWallHits, -1);
     wallHitForce_.assign(n * maxWallHits, Vec3::Zero());
-    contactDuration_ = estimateContactDuration();
+    grainOmega2_ = grainOmega2();
+    maxSegment_.clear();
     xAtBuild_.clear();
     admitted_ = n;
     ready_ = true;
     forcesValid_ = false;
+    wallCandidatesValid_ = false;
+    updateContactDuration();  // every wall triangle until the lists are made
     rebuildNeighboursIfNeeded(std::numeric_limits<double>::infinity());
 }
 
@@ -95,8 +98,10 @@ void DemStepper::admitNewGrains() {
     wallHitPart_.resize(n * maxWallHits, -1);
     wallHitForce_.resize(n * maxWallHits, Vec3::Zero());
     admitted_ = n;
-    contactDuration_ = estimateContactDuration();
+    grainOmega2_ = grainOmega2();
     xAtBuild_.clear();  // forces a grid rebuild; new grains start with zero force
+    wallCandidatesValid_ = false;
+    updateContactDuration();
     rebuildNeighboursIfNeeded(std::numeric_limits<double>::infinity());
 }
 
@@ -121,34 +126,65 @@ void DemStepper::resume(const DemState& s) {
     contactSubstep_ = s.contactSubstep;  // 0 from an older checkpoint: set by the next advance
     outflow_ = s.outflow;
     if (s.radiusScale > 0.0 && s.radiusScale != rMax_) setScales(s.radiusScale);  // the largest grain has left
-    if (s.contactDuration > 0.0) contactDuration_ = s.contactDuration;
     history_.restore(s.history);
     buildWallCandidates();  // for the restored xAtBuild_
+    // As saved: grains may have left since the lists were made (the bound keeps theirs).
+    if (s.contactDuration > 0.0) contactDuration_ = s.contactDuration;
     // The cell grid is only read when the lists are rebuilt, which rebuilds it first.
 }
 
-double DemStepper::estimateContactDuration() const {
-    // omega^2 = K_n / m_eff <= min(a_k, a_l) (1/m_k + 1/m_l) <= 2 max_k a_k / m_k with
-    // a = NORMK K R (or |NORMK|): a bound for every possible pair. Walls: K_c / m_k.
+// omega^2 = K_n / m_eff <= min(a_k, a_l) (1/m_k + 1/m_l) <= 2 max_k a_k / m_k with
+// a = NORMK K R (or |NORMK|): a bound for every possible pair.
+double DemStepper::grainOmega2() const {
     const Grains& G = grains_;
-    double maxSegment = 0.0;  // largest A / l_max of any wall triangle
-    for (std::size_t s = 0; s < walls_.size(); ++s) {
-        const RigidSurface& w = walls_[s];
-        for (std::size_t t = 0; t < w.mesh().triangles.size(); ++t)
-            maxSegment = std::max(maxSegment, w.triangleArea(int(t)) / w.triangleMaxEdge(int(t)));
-    }
     double omega2 = 0.0;
     for (std::size_t i = 0; i < G.size(); ++i) {
-        const double k = bulk_[G.material[i]];
-        const double a = params_.normk < 0.0 ? -params_.normk : params_.normk * k * G.radius[i];
+        const double a = params_.normk < 0.0 ? -params_.normk : params_.normk * bulk_[G.material[i]] * G.radius[i];
         omega2 = std::max(omega2, 2.0 * a / G.m[i]);
-        if (!walls_.empty()) {
-            const double kw = params_.wall.stiffness > 0.0 ? params_.wall.stiffness
-                                                           : params_.wall.penalty_alpha * k * maxSegment;
+    }
+    return omega2;
+}
+
+// K_c / m_i over the triangles each grain can touch before the lists are made again: its
+// candidate lists (a grain with none touches no wall), or every triangle of the wall where
+// the lists are not in use. The penalty K_c = alpha K A / l_max grows with the triangle, so on
+// a terrain meshed finer along the flow path than on the hillsides the far triangles, which
+// no grain reaches, would otherwise set the step. The soft-constraint part of K_c
+// (SOFSCL m / dt_c^2) needs no bound: it keeps omega h <= sqrt(SOFSCL) by construction.
+double DemStepper::wallOmega2() const {
+    const Grains& G = grains_;
+    const DemWallParams& p = params_.wall;
+    double omega2 = 0.0;
+    for (std::size_t i = 0; i < G.size(); ++i) {
+        for (std::size_t w = 0; w < walls_.size(); ++w) {
+            double segment = 0.0;
+            bool inReach = true;
+            if (!wallCandidatesValid_ || wallCandidates_[w].overflowed(i)) {
+                segment = maxSegment_[w];
+            } else {
+                const CandidateLists& c = wallCandidates_[w];
+                const std::uint32_t* t = c.list(i);
+                inReach = c.count(i) > 0;
+                for (std::uint32_t k = 0; k < c.count(i); ++k)
+                    segment = std::max(segment, walls_[w].triangleArea(int(t[k])) / walls_[w].triangleMaxEdge(int(t[k])));
+            }
+            if (!inReach) continue;
+            const double kw = p.stiffness > 0.0 ? p.stiffness : p.penalty_alpha * bulk_[G.material[i]] * segment;
             omega2 = std::max(omega2, kw / G.m[i]);
         }
     }
-    return omega2 > 0.0 ? std::numbers::pi / std::sqrt(omega2) : std::numeric_limits<double>::infinity();
+    return omega2;
+}
+
+void DemStepper::updateContactDuration() {
+    if (maxSegment_.size() != walls_.size()) {
+        maxSegment_.assign(walls_.size(), 0.0);
+        for (std::size_t w = 0; w < walls_.size(); ++w)
+            for (std::size_t t = 0; t < walls_[w].mesh().triangles.size(); ++t)
+                maxSegment_[w] = std::max(maxSegment_[w], walls_[w].triangleArea(int(t)) / walls_[w].triangleMaxEdge(int(t)));
+    }
+    const double omega2 = std::max(grainOmega2_, wallOmega2());
+    contactDuration_ = omega2 > 0.0 ? std::numbers::pi / std::sqrt(omega2) : std::numeric_limits<double>::infinity();
 }
 
 std::size_t DemStepper::removeOutside(const OutflowBoundary& boundary) {
@@ -214,7 +250,7 @@ int DemStepper::advance(double dt, int substeps) {
         const double c = criticalStep();
         n = std::isfinite(c) ? std::max(1, static_cast<int>(std::ceil(dt / c * (1.0 - 1e-12)))) : 1;
     }
-    const double h = dt / n;
+    double h = dt / n;
     // The soft constraint's sub-step (SoftConstraintStep.hpp): with h itself, a sudden cut
     // of the SPH step would stiffen the walls under the grains resting on the terrain as
     // 1 / h^2 at unchanged overlap.
@@ -225,11 +261,25 @@ int DemStepper::advance(double dt, int substeps) {
         computeForces(h);
     }
     std::fill(partImpulse_.begin(), partImpulse_.end(), Vec3::Zero());
+    const bool adaptive = substeps <= 0;
+    double left = dt, kickH = 0.5 * h;
     for (int s = 0; s < n; ++s) {
-        const double moved2 = kickDrift(s == 0 ? 0.5 * h : h, h);
+        const double moved2 = kickDrift(kickH, h);
         rebuildNeighboursIfNeeded(moved2);
         computeForces(h);
         ++substeps_;
+        left -= h;
+        kickH = h;
+        // New lists may bring a stiffer triangle within reach: the rest of dt in shorter
+        // steps, the kick between the two lengths spanning half of each (leapfrog).
+        if (adaptive && s + 1 < n && criticalStep() < h * (1.0 - 1e-12)) {
+            const int rest = std::max(1, static_cast<int>(std::ceil(left / criticalStep() * (1.0 - 1e-12))));
+            const double shorter = left / rest;
+            kickH = 0.5 * (h + shorter);
+            h = shorter;
+            n = s + 1 + rest;
+            contactSubstep_ = soft_constraint::nextStep(contactSubstep_, h);
+        }
     }
     kick(0.5 * h);  // close the last step: velocities are synchronous with positions between advances
     time_ += dt;
@@ -309,7 +359,7 @@ void DemStepper::buildWallCandidates() {
     const std::size_t n = G.size();
     const double halfSkin = 0.5 * skin_;
     wallCandidatesValid_ = xAtBuild_.size() == n && G.maxRadius() + halfSkin <= wallQuery_;
-    if (!wallCandidatesValid_) return;  // grains admitted beyond the binned radius: search the bins
+    if (!wallCandidatesValid_) return updateContactDuration();  // grains admitted beyond the binned radius: search the bins
     wallCandidates_.resize(walls_.size());
     for (std::size_t w = 0; w < walls_.size(); ++w) {
         CandidateLists& c = wallCandidates_[w];
@@ -321,6 +371,7 @@ void DemStepper::buildWallCandidates() {
             c.setStride(most + most / 4 + 1);  // a list overflowed: grow with margin and redo (rare)
         }
     }
+    updateContactDuration();
 }
 
 double DemStepper::wallStiffness(std::size_t wall, int triangle, std::size_t i) const {

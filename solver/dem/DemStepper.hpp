@@ -115,7 +115,11 @@ private:
     void kick(double h);
     double kickDrift(double kickH, double h);  // returns the largest squared move since the build
     double wallStiffness(std::size_t wall, int triangle, std::size_t i) const;  // soft part at contactSubstep_
-    double estimateContactDuration() const;
+    // omega^2 bounds of the grain-grain contacts (every possible pair) and of the grain-wall
+    // contacts (the triangles in reach, from the candidate lists); contactDuration_ from both.
+    double grainOmega2() const;
+    double wallOmega2() const;
+    void updateContactDuration();
 
     DemParams params_;
     std::vector<GrainMaterial> materials_;
@@ -147,6 +151,8 @@ private:
     std::vector<Vec3> wallHitForce_;
 
     double contactDuration_ = 0.0, time_ = 0.0, contactSubstep_ = 0.0;
+    double grainOmega2_ = 0.0;  // at initialize / admitNewGrains
+    std::vector<double> maxSegment_;  // per wall: the largest A / l_max of its triangles
     std::int64_t substeps_ = 0, rebuilds_ = 0;
     bool ready_ = false, forcesValid_ = false;
     OutflowTally outflow_;

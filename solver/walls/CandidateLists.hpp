@@ -26,6 +26,8 @@ public:
     std::uint32_t count(std::size_t i) const { return count_[i]; }
     bool overflowed(std::size_t i) const { return count_[i] > stride_; }
     std::uint32_t longest() const { return count_.empty() ? 0 : *std::max_element(count_.begin(), count_.end()); }
+    // Point i's triangles, count(i) of them (not overflowed(i)).
+    const std::uint32_t* list(std::size_t i) const { return triangles_.data() + i * stride_; }
 
     // Point i's list, made at p: the triangles that can come within `radius` of any point
     // within `skin` of p. Returns its length (> stride: overflowed; the point then asks the

@@ -3,6 +3,8 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <iostream>
+#include <numbers>
+#include <tuple>
 #include <omp.h>
 
 #include "DemTestSupport.hpp"
@@ -117,4 +119,62 @@ TEST_CASE("a DEM run is bit-identical for one and two threads", "[dem]") {
     CHECK(contacts > 100);
     CHECK(same);
     CHECK(a.partForces() == b.partForces());
+}
+
+TEST_CASE("the DEM step resolves the wall triangles in reach, and shortens within an advance when a stiffer one comes in reach",
+          "[dem]") {
+    // Penalty walls K_c = alpha K A / l_max (no soft part): a finely divided plate and, 0.5 m
+    // away, one of two large triangles, 200 times stiffer. On the fine plate the step is the
+    // fine plate's; a grain falling onto the large one from out of reach starts at the step of
+    // the grain-grain bound and must cut it when the large triangles enter its lists.
+    DemParams p;
+    p.normk = 0.001;  // grain pairs softer than either wall: the walls set the step
+    p.gravity = Vec3::Zero();
+    p.wall.sofscl = 0.0;
+    p.wall.damping = 0.0;
+    p.wall.friction = 0.0;
+    GrainMaterial soft;
+    soft.youngs_modulus = 1.0e5;
+    const double r = 0.01, rho = 2650.0, K = soft.bulkModulus();
+    const double m = rho * 4.0 / 3.0 * std::numbers::pi * r * r * r;
+    auto segment = [](double leg) { return 0.5 * leg * leg / (std::sqrt(2.0) * leg); };  // A / l_max, right isosceles
+    const double fineStep = p.step_fraction * std::numbers::pi / std::sqrt(p.wall.penalty_alpha * K * segment(0.005) / m);
+    const double coarseStep = p.step_fraction * std::numbers::pi / std::sqrt(p.wall.penalty_alpha * K * segment(1.0) / m);
+    auto walls = [](DemStepper& dem) {
+        dem.addWalls(sabo::test::planeSurface(Vec3::Zero(), Vec3::UnitX(), Vec3::UnitY(), 0.05, 20, "fine"));
+        dem.addWalls(sabo::test::planeSurface(Vec3(1.0, 0, 0), Vec3::UnitX(), Vec3::UnitY(), 0.5, 1, "coarse"));
+    };
+    {
+        DemStepper dem(p, {soft});
+        dem.grains().add(Vec3(0.001, 0.002, r), Vec3::Zero(), r, rho, 0);
+        walls(dem);
+        dem.initialize();
+        CHECK(dem.criticalStep() == Approx(fineStep).epsilon(1e-9));
+        CHECK(dem.criticalStep() > 10.0 * coarseStep);
+    }
+    const double v0 = 0.05, gap = 0.004, tEnd = 2.0 * gap / v0 + 0.01;
+    auto drop = [&](bool ownSteps) {
+        DemStepper dem(p, {soft});
+        dem.grains().add(Vec3(1.0, 0.01, r + gap), Vec3(0, 0, -v0), r, rho, 0);
+        walls(dem);
+        dem.initialize();
+        const double before = dem.criticalStep();
+        int substeps = 0;
+        if (ownSteps)  // the large triangles' step throughout
+            for (int s = 0, n = int(std::ceil(tEnd / coarseStep)); s < n; ++s) substeps += dem.advance(tEnd / n, 1);
+        else
+            substeps = dem.advance(tEnd);  // one call: its sub-steps start at `before`
+        return std::tuple{before, substeps, dem.grains().v[0], dem.grains().x[0]};
+    };
+    const auto [before, substeps, v, x] = drop(false);
+    const auto [ownBefore, ownSubsteps, vOwn, xOwn] = drop(true);
+    std::cout << "DEM step in reach: fine plate " << fineStep << " s, large triangles " << coarseStep
+              << " s; a drop onto them in one advance starts at " << before << " s and takes " << substeps
+              << " sub-steps (" << ownSubsteps << " at the large triangles' step), rebounds at " << v.z() << " m/s ("
+              << vOwn.z() << " m/s in the large triangles' own steps; elastic " << v0 << ")\n";
+    CHECK(before > 10.0 * coarseStep);
+    CHECK(substeps > 4 * int(tEnd / before));  // the contact was stepped at the large triangles' step
+    CHECK(v.z() == Approx(v0).epsilon(2e-3));
+    CHECK(v.z() == Approx(vOwn.z()).epsilon(1e-3));
+    CHECK((x - xOwn).norm() < 1e-3 * r);
 }
