@@ -18,6 +18,8 @@ void CouplingParams::validate(const std::string& where) const {
     SABO_EXPECT(where, smoothing_length >= 0.0 && std::isfinite(smoothing_length), smoothing_length);
     SABO_EXPECT(where, forces.sphericity > 0.0 && forces.sphericity <= 1.0, forces.sphericity);
     SABO_EXPECT(where, sampling.porosity_min > 0.0 && sampling.porosity_min < 1.0, sampling.porosity_min);
+    SABO_EXPECT(where, refresh_steps >= 1 && refresh_steps <= 64, refresh_steps);
+    SABO_EXPECT(where, refresh_distance >= 0.0 && refresh_distance <= 1.0, refresh_distance);
 }
 
 CoupledSolver::CoupledSolver(Solver sph, dem::DemStepper dem, CouplingParams params)
@@ -122,8 +124,32 @@ StepInfo CoupledSolver::step() {
 void CoupledSolver::advanceGrains(double dt) {
     if (!hadGrains()) return;
     const double t0 = omp_get_wtime();
-    if (dt > 0.0) dem_.advance(dt);  // under last step's fExt
+    if (dt > 0.0) dem_.advance(dt);  // under the last evaluation's fExt
+    lastDt_ = dt;
+    heldFor_ += dt;
+    ++heldSteps_;
     times_.dem += omp_get_wtime() - t0;
+}
+
+// Due when asked (after a checkpoint: a resumed run starts with an evaluation), after
+// refresh_steps advances under the held forces, when the next advance would hold the drag
+// longer than its step cap (0.2 x the grains' drag relaxation time: the bound a single step
+// already keeps), or when a particle or grain has left or the fluid was reordered (the held
+// reaction is by particle).
+bool CoupledSolver::refreshDue() const {
+    if (refreshNext_ || heldSteps_ >= params_.refresh_steps || !(heldFor_ + lastDt_ <= stepCap_)) return true;
+    const Particles& P = sph_.particles();
+    const dem::Grains& G = dem_.grains();
+    if (P.id != heldFluidIds_ || G.id != heldGrainIds_) return true;
+    // The kernel weights and the sampled velocities follow the relative positions: hold them
+    // while nothing has moved more than refresh_distance h_c (5 %: W moves by a few % at most).
+    const double reach = params_.refresh_distance * kernel_->h(), reach2 = reach * reach;
+    double moved2 = 0.0;
+    const auto n = static_cast<std::int64_t>(P.size()), m = static_cast<std::int64_t>(G.size());
+#pragma omp parallel for schedule(static) reduction(max : moved2) if (n >= 4096)
+    for (std::int64_t a = 0; a < n; ++a) moved2 = std::max(moved2, (P.x[a] - heldFluidX_[a]).squaredNorm());
+    for (std::int64_t k = 0; k < m; ++k) moved2 = std::max(moved2, (G.x[k] - heldGrainX_[k]).squaredNorm());
+    return !(moved2 <= reach2);
 }
 
 void CoupledSolver::removeGrainOutflow() {
@@ -147,6 +173,11 @@ void CoupledSolver::grainFluidForces() {
         }
         return;
     }
+    if (!refreshDue()) {  // the held forces: the grains keep fExt, the fluid gets its held reaction
+        if (params_.forces.reaction) forEachParticle(P.size(), [&](std::size_t a) { P.a[a] += heldReaction_[a]; });
+        times_.coupling += omp_get_wtime() - t1;
+        return;
+    }
     grainGrid_.build(G.x, kernel_->support());
     updateFluidFraction();  // the grains' new positions: for the grains' porosity and the next EOS
     pairs_.build(P.x, sph_.cellGrid(), G.x, *kernel_, true);
@@ -155,10 +186,22 @@ void CoupledSolver::grainFluidForces() {
                                   &sph_.pairDensities());
     coupling::grainFluidForces(G, sampled_, params_.forces, force_);
     G.fExt = force_;
-    if (params_.forces.reaction)
-        coupling::addReactionToFluid(P, pairs_, grainGrid_, sampled_, force_, reactionSum_, P.a, &sph_.pairDensities());
+    if (params_.forces.reaction) {
+        heldReaction_.assign(P.size(), Vec3::Zero());
+        coupling::addReactionToFluid(P, pairs_, grainGrid_, sampled_, force_, reactionSum_, heldReaction_,
+                                     &sph_.pairDensities());
+        forEachParticle(P.size(), [&](std::size_t a) { P.a[a] += heldReaction_[a]; });
+    }
     stepCap_ = dragRelaxationCap();
     sph_.setStepCap(stepCap_);
+    heldFluidIds_ = P.id;
+    heldGrainIds_ = G.id;
+    heldFluidX_ = P.x;
+    heldGrainX_ = G.x;
+    heldFor_ = 0.0;
+    heldSteps_ = 0;
+    refreshNext_ = false;
+    ++refreshes_;
     times_.coupling += omp_get_wtime() - t1;
 }
 

@@ -56,6 +56,12 @@ struct CouplingParams {
     double smoothing_length = 0.0;
     coupling::GrainFluidParams forces;   // sphericity; drag, buoyancy, reaction switches
     coupling::SamplingParams sampling;   // porosity clip (of the grains' and the fluid's eps), pressure-gradient form
+    // The coupling is evaluated afresh at most every refresh_steps steps, [1, 64], and as soon
+    // as a fluid particle or a grain has moved refresh_distance x h_c, [0, 1], since the last
+    // evaluation; in between the grains keep their forces and the fluid its reaction
+    // (refreshDue says when else).
+    int refresh_steps = 1;
+    double refresh_distance = 0.05;
     void validate(const std::string& where = "coupling") const;
 };
 
@@ -107,6 +113,11 @@ public:
     double stepCap() const { return stepCap_; }  // the drag limit on the next dt, s
 
     const coupling::FluidAtGrains& fluidAtGrains() const { return sampled_; }
+    // Evaluations of the coupling so far (each step's, or fewer with refresh_steps > 1).
+    std::int64_t couplingRefreshes() const { return refreshes_; }
+    // The next step evaluates the coupling afresh, as a run resumed at this point does: call
+    // after writing a checkpoint, so that a resumed run continues bit for bit.
+    void refreshCouplingNextStep() { refreshNext_ = true; }
     const PhaseTimes& phaseTimes() const { return times_; }
 
 private:
@@ -144,6 +155,16 @@ private:
     std::vector<double> muOfMaterial_;
     std::vector<Vec3> noParts_;
     double stepCap_ = std::numeric_limits<double>::infinity();
+    // Held between refreshes: the fluid's reaction accelerations, by particle; the particle
+    // and grain ids they belong to; the time since the refresh, the steps, the last dt.
+    std::vector<Vec3> heldReaction_;
+    std::vector<std::int64_t> heldFluidIds_, heldGrainIds_;
+    std::vector<Vec3> heldFluidX_, heldGrainX_;  // positions at the evaluation
+    double heldFor_ = 0.0, lastDt_ = 0.0;
+    int heldSteps_ = 0;
+    bool refreshNext_ = true;
+    std::int64_t refreshes_ = 0;
+    bool refreshDue() const;
     PhaseTimes times_;
     bool ready_ = false;
 };

@@ -295,6 +295,7 @@ int simulate(const CaseFile& cf, const SimulateOptions& o) {
         if (hasGrains) c.grains = io::GrainCheckpoint{grains, run->dem().state(), run->stepCap()};
         io::writeCheckpoint(dir / checkpointName, solver.particles(), c);
         gHaveCheckpoint = 1;
+        if (hasGrains) run->refreshCouplingNextStep();  // as a run resumed from here does
     };
     auto writeProbe = [&](const solver::StepInfo& s, bool instantaneous) {
         io::ProbeRow row{s.time, s.dt, s.step, std::string(solver::toString(s.criterion)),
@@ -554,6 +555,7 @@ int simulate(const CaseFile& cf, const SimulateOptions& o) {
                       {"outflow_solid_m3", outDebris.volume}, {"outflow_grains", outDebris.count},
                       {"grains_in_model", grains.size()}}}}},
         {"dem_substeps", run->dem().substepCount()},
+        {"coupling_refreshes", run->couplingRefreshes()},
         // analyse counts the deposit's slurry and grains once when the fluid knew its fraction
         {"coupling_model", run->params().model == solver::CouplingModel::LocallyAveraged ? "locally_averaged"
                                                                                          : "drag_buoyancy"},

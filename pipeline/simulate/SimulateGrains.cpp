@@ -241,6 +241,17 @@ const ParamGroup<solver::CouplingParams>& couplingParameters() {
                          "fluid spans the grain's kernel (position covariance's least eigenvalue >= 0.25 x its largest, "
                          "Shepard sum >= 0.5), the Shepard difference elsewhere (thin sheets and fronts of a few "
                          "particles, where the fit is unstable)."});
+        g.integer("refresh_steps", &S::refresh_steps,
+                  {.min = 1, .max = 64,
+                   .doc = "The coupling (sampling, drag, buoyancy, reaction) is evaluated afresh at most every this "
+                          "many steps, and sooner when a particle or grain has moved coupling.refresh_distance, when "
+                          "the held drag would outlast 0.2 x the grains' drag relaxation time, when a particle or "
+                          "grain leaves, after each checkpoint; in between the grains keep their forces and the fluid "
+                          "its reaction (docs/physics.md 4). 1 (the default): every step; 2 already moves V5's fronts by 8 %."});
+        g.number("refresh_distance", &S::refresh_distance,
+                 {.min = 0, .max = 1,
+                  .doc = "With coupling.refresh_steps > 1: the coupling is evaluated afresh once a fluid particle or a "
+                         "grain has moved this fraction of the coupling smoothing length since the last evaluation."});
         g.rule([=](const Check& c, S& s) {
             if (!std::isfinite(s.smoothing_length)) c.fail(smoothing, "must be finite");
         });

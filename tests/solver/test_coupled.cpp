@@ -26,7 +26,7 @@ constexpr double g = 9.81;
 // radius r (lattice spacing 2.2 r) in [grainLo, grainHi].
 std::unique_ptr<CoupledSolver> tank(double side, double depth, double L0, double r, const Vec3& grainLo,
                                     const Vec3& grainHi, double dtMax = 0.0, double grow = 1.0,
-                                    CouplingModel model = CouplingModel::DragBuoyancy) {
+                                    CouplingModel model = CouplingModel::DragBuoyancy, int refreshSteps = 1) {
     SolverConfig c;
     c.dim = 3;
     c.particle_spacing = L0;
@@ -53,6 +53,7 @@ std::unique_ptr<CoupledSolver> tank(double side, double depth, double L0, double
     }
     CouplingParams cp;
     cp.model = model;
+    cp.refresh_steps = refreshSteps;
     auto run = std::make_unique<CoupledSolver>(std::move(sph), std::move(dem), cp);
     run->addWalls(openBox({0, 0, 0}, {side, side, 2.0 * depth}, 3), "tank");
     return run;
@@ -85,7 +86,10 @@ TEST_CASE("coupled step: momentum of fluid + grains changes by gravity, wall and
     // Grains suspended mid-tank (they touch no wall in 40 steps); dt held constant by dt_max.
     const double dt = 2e-5;
     const auto model = GENERATE(CouplingModel::DragBuoyancy, CouplingModel::LocallyAveraged);
-    auto run = tank(0.04, 0.04, 0.004, 0.002, {0.012, 0.012, 0.014}, {0.028, 0.028, 0.03}, dt, 1.0, model);
+    // Held coupling (refresh_steps 8): the fluid gets minus the held forces at every step.
+    const int refreshSteps = GENERATE(1, 8);
+    auto run = tank(0.04, 0.04, 0.004, 0.002, {0.012, 0.012, 0.014}, {0.028, 0.028, 0.03}, dt, 1.0, model,
+                    refreshSteps);
     run->initialize();
     const Vec3 p0 = momentum(*run), F0 = sum(run->dem().grains().fExt);
     REQUIRE(run->dem().grains().size() == 27);
@@ -99,9 +103,12 @@ TEST_CASE("coupled step: momentum of fluid + grains changes by gravity, wall and
     const Vec3 change = momentum(*run) - p0;
     const double scale = mass(*run) * g * steps * dt;
     INFO("momentum change " << change.transpose() << " expected " << expected.transpose());
-    std::cout << "coupled momentum (model " << int(model) << "): residual " << (change - expected).norm() / scale
-              << " of the gravity impulse; coupling force on the grains " << FN.norm() << " N\n";
+    std::cout << "coupled momentum (model " << int(model) << ", refresh_steps " << refreshSteps << "): residual "
+              << (change - expected).norm() / scale << " of the gravity impulse; coupling force on the grains "
+              << FN.norm() << " N; " << run->couplingRefreshes() << " evaluations in " << steps << " steps\n";
     CHECK((change - expected).norm() < 1e-12 * scale);
+    if (refreshSteps > 1) CHECK(run->couplingRefreshes() <= 1 + steps / refreshSteps);
+    else CHECK(run->couplingRefreshes() == 1 + steps);
 }
 
 TEST_CASE("coupled step: bit-identical for 1 and 2 threads", "[coupled][determinism]") {
@@ -132,8 +139,12 @@ TEST_CASE("coupled checkpoint: grains, contact springs and Verlet lists restored
     sabo::test::ScratchDir dir("coupled_checkpoint");
     const auto file = dir.path() / "checkpoint.h5";
     const auto model = GENERATE(CouplingModel::DragBuoyancy, CouplingModel::LocallyAveraged);
+    // Held coupling (refresh_steps 8): the run that wrote the checkpoint evaluates afresh at
+    // the next step, as the resumed one does.
+    const int refreshSteps = GENERATE(1, 8);
     auto make = [&] {
-        return tank(0.04, 0.03, 0.004, 0.002, {0.004, 0.004, 0.0}, {0.036, 0.036, 0.012}, 0.0, 1.3, model);
+        return tank(0.04, 0.03, 0.004, 0.002, {0.004, 0.004, 0.0}, {0.036, 0.036, 0.012}, 0.0, 1.3, model,
+                    refreshSteps);
     };
     auto a = make();
     a->initialize();
@@ -143,6 +154,7 @@ TEST_CASE("coupled checkpoint: grains, contact springs and Verlet lists restored
         c.state = a->sph().state();
         c.grains = io::GrainCheckpoint{a->dem().grains(), a->dem().state(), a->stepCap()};
         io::writeCheckpoint(file, a->sph().particles(), c);
+        a->refreshCouplingNextStep();
     }
     auto b = make();
     io::Checkpoint c = io::readCheckpoint(file, b->sph().particles());
