@@ -173,6 +173,15 @@ double DemStepper::wallOmega2() const {
             omega2 = std::max(omega2, kw / G.m[i]);
         }
     }
+    // The penalty rule's stiffness is max(segment, SOFSCL m / dt_c^2): its soft part resolves
+    // a contact at omega h = sqrt(SOFSCL) by construction (0.32 at 0.1, ~10 sub-steps per
+    // contact), so the segment part needs no finer step than that either: at
+    // h = sqrt(SOFSCL) / omega_seg the two parts are equal. As an omega^2 for
+    // criticalStep's step_fraction x pi / omega, when that is the looser bound.
+    if (p.stiffness <= 0.0 && p.sofscl > 0.0) {
+        const double resolved = std::numbers::pi * params_.step_fraction;  // omega h of criticalStep
+        if (p.sofscl > resolved * resolved) omega2 *= resolved * resolved / p.sofscl;
+    }
     return omega2;
 }
 

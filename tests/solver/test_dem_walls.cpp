@@ -178,3 +178,48 @@ TEST_CASE("the DEM step resolves the wall triangles in reach, and shortens withi
     CHECK(v.z() == Approx(vOwn.z()).epsilon(1e-3));
     CHECK((x - xOwn).norm() < 1e-3 * r);
 }
+
+TEST_CASE("on a penalty wall the DEM step resolves a contact as the soft constraint does, and the rebound keeps the damping's restitution",
+          "[dem]") {
+    // Penalty rule with its soft part (SOFSCL 0.1): the soft part resolves a contact at
+    // omega h = sqrt(0.1) by construction, and the step lets the segment part reach the same,
+    // twice step_fraction's 0.05 x pi. A drop onto the wall (damping 0.2 of critical) rebounds
+    // at the linear spring-dashpot's e = exp(-pi zeta / sqrt(1 - zeta^2)) whatever the step.
+    DemParams p;
+    p.normk = 0.001;
+    p.gravity = Vec3::Zero();
+    p.wall.friction = 0.0;
+    p.wall.damping = 0.2;
+    GrainMaterial soft;
+    soft.youngs_modulus = 1.0e5;
+    const double r = 0.01, rho = 2650.0, K = soft.bulkModulus();
+    const double m = rho * 4.0 / 3.0 * std::numbers::pi * r * r * r;
+    const double omegaSeg = std::sqrt(p.wall.penalty_alpha * K * (0.5 * 0.5 * 0.5 / (std::sqrt(2.0) * 0.5)) / m);
+    const double v0 = 0.05, gap = 0.004, tEnd = 2.0 * gap / v0 + 0.02;
+    const double zeta = p.wall.damping, e = std::exp(-std::numbers::pi * zeta / std::sqrt(1.0 - zeta * zeta));
+    auto drop = [&](double fixedStep) {
+        DemStepper dem(p, {soft});
+        dem.grains().add(Vec3(0.01, 0.02, r + gap), Vec3(0, 0, -v0), r, rho, 0);
+        dem.addWalls(sabo::test::planeSurface(Vec3::Zero(), Vec3::UnitX(), Vec3::UnitY(), 0.5, 2, "plane"));
+        dem.initialize();
+        const double outer = 4.0 * std::sqrt(0.1) / omegaSeg;  // an SPH-like outer step
+        for (double t = 0.0; t < tEnd; t += outer) fixedStep > 0.0 ? void(dem.advance(outer, int(std::ceil(outer / fixedStep)))) : void(dem.advance(outer));
+        return std::pair{dem.criticalStep(), dem.grains().v[0].z()};
+    };
+    double step = 0.0;
+    {  // a grain on the wall: the step its contact gets
+        DemStepper dem(p, {soft});
+        dem.grains().add(Vec3(0.01, 0.02, r), Vec3::Zero(), r, rho, 0);
+        dem.addWalls(sabo::test::planeSurface(Vec3::Zero(), Vec3::UnitX(), Vec3::UnitY(), 0.5, 2, "plane"));
+        dem.initialize();
+        step = dem.criticalStep();
+    }
+    const double vNew = drop(0.0).second;
+    const double vOld = drop(0.05 * std::numbers::pi / omegaSeg).second;  // step_fraction 0.05 of the segment's t_c
+    std::cout << "DEM penalty wall: step " << step << " s = " << step * omegaSeg
+              << " / omega_seg (sqrt(SOFSCL) = " << std::sqrt(0.1) << "); rebound " << vNew / v0 << " v0 ("
+              << vOld / v0 << " v0 at 0.05 t_c; e = " << e << ")\n";
+    CHECK(step * omegaSeg == Approx(std::sqrt(0.1)).epsilon(1e-9));
+    CHECK(vNew / v0 == Approx(e).epsilon(0.05));
+    CHECK(vNew == Approx(vOld).epsilon(0.05));
+}
