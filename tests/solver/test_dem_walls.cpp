@@ -26,6 +26,28 @@ DemParams elasticWallParams() {
     return p;
 }
 
+// Penalty walls against a soft grain (E 1e5 Pa, r 0.01 m, rho 2650), no gravity or friction,
+// grain pairs softer than the walls so that the walls set the DEM step.
+struct PenaltyWallCase {
+    DemParams p;
+    GrainMaterial soft;
+    double r = 0.01, rho = 2650.0, K = 0.0, m = 0.0;
+    explicit PenaltyWallCase(double sofscl, double damping) {
+        p.normk = 0.001;
+        p.gravity = Vec3::Zero();
+        p.wall.sofscl = sofscl;
+        p.wall.damping = damping;
+        p.wall.friction = 0.0;
+        soft.youngs_modulus = 1.0e5;
+        K = soft.bulkModulus();
+        m = rho * 4.0 / 3.0 * std::numbers::pi * r * r * r;
+    }
+    // omega of the penalty alpha K A / l_max of a right isosceles triangle with legs `leg`.
+    double omegaSegment(double leg) const {
+        return std::sqrt(p.wall.penalty_alpha * K * (0.5 * leg * leg / (std::sqrt(2.0) * leg)) / m);
+    }
+};
+
 }  // namespace
 
 TEST_CASE("a grain bounces elastically off a plate's edge and corner along the contact normal", "[dem]") {
@@ -127,19 +149,12 @@ TEST_CASE("the DEM step resolves the wall triangles in reach, and shortens withi
     // away, one of two large triangles, 200 times stiffer. On the fine plate the step is the
     // fine plate's; a grain falling onto the large one from out of reach starts at the step of
     // the grain-grain bound and must cut it when the large triangles enter its lists.
-    DemParams p;
-    p.normk = 0.001;  // grain pairs softer than either wall: the walls set the step
-    p.gravity = Vec3::Zero();
-    p.wall.sofscl = 0.0;
-    p.wall.damping = 0.0;
-    p.wall.friction = 0.0;
-    GrainMaterial soft;
-    soft.youngs_modulus = 1.0e5;
-    const double r = 0.01, rho = 2650.0, K = soft.bulkModulus();
-    const double m = rho * 4.0 / 3.0 * std::numbers::pi * r * r * r;
-    auto segment = [](double leg) { return 0.5 * leg * leg / (std::sqrt(2.0) * leg); };  // A / l_max, right isosceles
-    const double fineStep = p.step_fraction * std::numbers::pi / std::sqrt(p.wall.penalty_alpha * K * segment(0.005) / m);
-    const double coarseStep = p.step_fraction * std::numbers::pi / std::sqrt(p.wall.penalty_alpha * K * segment(1.0) / m);
+    const PenaltyWallCase c(0.0, 0.0);
+    const DemParams& p = c.p;
+    const GrainMaterial& soft = c.soft;
+    const double r = c.r, rho = c.rho;
+    const double fineStep = p.step_fraction * std::numbers::pi / c.omegaSegment(0.005);
+    const double coarseStep = p.step_fraction * std::numbers::pi / c.omegaSegment(1.0);
     auto walls = [](DemStepper& dem) {
         dem.addWalls(sabo::test::planeSurface(Vec3::Zero(), Vec3::UnitX(), Vec3::UnitY(), 0.05, 20, "fine"));
         dem.addWalls(sabo::test::planeSurface(Vec3(1.0, 0, 0), Vec3::UnitX(), Vec3::UnitY(), 0.5, 1, "coarse"));
@@ -185,16 +200,11 @@ TEST_CASE("on a penalty wall the DEM step resolves a contact as the soft constra
     // omega h = sqrt(0.1) by construction, and the step lets the segment part reach the same,
     // twice step_fraction's 0.05 x pi. A drop onto the wall (damping 0.2 of critical) rebounds
     // at the linear spring-dashpot's e = exp(-pi zeta / sqrt(1 - zeta^2)) whatever the step.
-    DemParams p;
-    p.normk = 0.001;
-    p.gravity = Vec3::Zero();
-    p.wall.friction = 0.0;
-    p.wall.damping = 0.2;
-    GrainMaterial soft;
-    soft.youngs_modulus = 1.0e5;
-    const double r = 0.01, rho = 2650.0, K = soft.bulkModulus();
-    const double m = rho * 4.0 / 3.0 * std::numbers::pi * r * r * r;
-    const double omegaSeg = std::sqrt(p.wall.penalty_alpha * K * (0.5 * 0.5 * 0.5 / (std::sqrt(2.0) * 0.5)) / m);
+    const PenaltyWallCase c(DemWallParams{}.sofscl, 0.2);
+    const DemParams& p = c.p;
+    const GrainMaterial& soft = c.soft;
+    const double r = c.r, rho = c.rho;
+    const double omegaSeg = c.omegaSegment(0.5);  // the plane of 2 x 2 quads of half size 0.5
     const double v0 = 0.05, gap = 0.004, tEnd = 2.0 * gap / v0 + 0.02;
     const double zeta = p.wall.damping, e = std::exp(-std::numbers::pi * zeta / std::sqrt(1.0 - zeta * zeta));
     auto drop = [&](double fixedStep) {
