@@ -186,18 +186,21 @@ void CoupledSolver::grainFluidForces() {
                                   &sph_.pairDensities());
     coupling::grainFluidForces(G, sampled_, params_.forces, force_);
     G.fExt = force_;
+    const bool holds = params_.refresh_steps > 1;  // else nothing below is read again: no copies
     if (params_.forces.reaction) {
-        heldReaction_.assign(P.size(), Vec3::Zero());
-        coupling::addReactionToFluid(P, pairs_, grainGrid_, sampled_, force_, reactionSum_, heldReaction_,
+        if (holds) heldReaction_.assign(P.size(), Vec3::Zero());
+        coupling::addReactionToFluid(P, pairs_, grainGrid_, sampled_, force_, reactionSum_, holds ? heldReaction_ : P.a,
                                      &sph_.pairDensities());
-        forEachParticle(P.size(), [&](std::size_t a) { P.a[a] += heldReaction_[a]; });
+        if (holds) forEachParticle(P.size(), [&](std::size_t a) { P.a[a] += heldReaction_[a]; });
     }
     stepCap_ = dragRelaxationCap();
     sph_.setStepCap(stepCap_);
-    heldFluidIds_ = P.id;
-    heldGrainIds_ = G.id;
-    heldFluidX_ = P.x;
-    heldGrainX_ = G.x;
+    if (holds) {
+        heldFluidIds_ = P.id;
+        heldGrainIds_ = G.id;
+        heldFluidX_ = P.x;
+        heldGrainX_ = G.x;
+    }
     heldFor_ = 0.0;
     heldSteps_ = 0;
     refreshNext_ = false;

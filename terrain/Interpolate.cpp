@@ -225,10 +225,9 @@ void SurfaceInterpolator::Impl::peelRim() {
         for (int i = 0; i < 3; ++i) expose(f, i);
     }
     // A surface of rim faces only (a handful of far-apart points) keeps them all.
-    bool kept = false;
-    for (auto f = dt.finite_faces_begin(); f != dt.finite_faces_end() && !kept; ++f) kept = !f->info();
-    if (!kept)
-        for (auto f = dt.finite_faces_begin(); f != dt.finite_faces_end(); ++f) f->info() = false;
+    const auto faces = dt.finite_face_handles();
+    if (std::all_of(faces.begin(), faces.end(), [](FH f) { return f->info(); }))
+        for (FH f : faces) f->info() = false;
 }
 
 SurfaceInterpolator::SurfaceInterpolator(const PointCloud& cloud) : impl_(std::make_unique<Impl>()) {

@@ -67,7 +67,6 @@ void DemStepper::initialize() {
     wallHitPart_.assign(n * maxWallHits, -1);
     wallHitForce_.assign(n * maxWallHits, Vec3::Zero());
     grainOmega2_ = grainOmega2();
-    maxSegment_.clear();
     xAtBuild_.clear();
     admitted_ = n;
     ready_ = true;
@@ -157,18 +156,14 @@ double DemStepper::wallOmega2() const {
     double omega2 = 0.0;
     for (std::size_t i = 0; i < G.size(); ++i) {
         for (std::size_t w = 0; w < walls_.size(); ++w) {
-            double segment = 0.0;
-            bool inReach = true;
-            if (!wallCandidatesValid_ || wallCandidates_[w].overflowed(i)) {
-                segment = maxSegment_[w];
-            } else {
+            const RigidSurface& s = walls_[w];
+            double segment = s.maxSegment();
+            if (wallCandidatesValid_ && !wallCandidates_[w].overflowed(i)) {
                 const CandidateLists& c = wallCandidates_[w];
-                const std::uint32_t* t = c.list(i);
-                inReach = c.count(i) > 0;
-                for (std::uint32_t k = 0; k < c.count(i); ++k)
-                    segment = std::max(segment, walls_[w].triangleArea(int(t[k])) / walls_[w].triangleMaxEdge(int(t[k])));
+                if (c.count(i) == 0) continue;  // no triangle of this wall within reach
+                segment = 0.0;
+                for (std::uint32_t k = 0; k < c.count(i); ++k) segment = std::max(segment, s.segment(int(c.list(i)[k])));
             }
-            if (!inReach) continue;
             const double kw = p.stiffness > 0.0 ? p.stiffness : p.penalty_alpha * bulk_[G.material[i]] * segment;
             omega2 = std::max(omega2, kw / G.m[i]);
         }
@@ -186,12 +181,6 @@ double DemStepper::wallOmega2() const {
 }
 
 void DemStepper::updateContactDuration() {
-    if (maxSegment_.size() != walls_.size()) {
-        maxSegment_.assign(walls_.size(), 0.0);
-        for (std::size_t w = 0; w < walls_.size(); ++w)
-            for (std::size_t t = 0; t < walls_[w].mesh().triangles.size(); ++t)
-                maxSegment_[w] = std::max(maxSegment_[w], walls_[w].triangleArea(int(t)) / walls_[w].triangleMaxEdge(int(t)));
-    }
     const double omega2 = std::max(grainOmega2_, wallOmega2());
     contactDuration_ = omega2 > 0.0 ? std::numbers::pi / std::sqrt(omega2) : std::numeric_limits<double>::infinity();
 }

@@ -152,7 +152,6 @@ private:
 
     double contactDuration_ = 0.0, time_ = 0.0, contactSubstep_ = 0.0;
     double grainOmega2_ = 0.0;  // at initialize / admitNewGrains
-    std::vector<double> maxSegment_;  // per wall: the largest A / l_max of its triangles
     std::int64_t substeps_ = 0, rebuilds_ = 0;
     bool ready_ = false, forcesValid_ = false;
     OutflowTally outflow_;

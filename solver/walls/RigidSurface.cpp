@@ -34,6 +34,7 @@ RigidSurface::RigidSurface(TriangleSurface surface, double queryRadius, const st
                      std::nextafter(static_cast<float>(reach), std::numeric_limits<float>::infinity()), mesh_.part[t]};
         area_[t] = 0.5 * n.norm();
         maxEdge_[t] = std::max({(b - a).norm(), (c - b).norm(), (a - c).norm()});
+        maxSegment_ = std::max(maxSegment_, segment(int(t)));
         lo = lo.cwiseMin(a).cwiseMin(b).cwiseMin(c);
         hi = hi.cwiseMax(a).cwiseMax(b).cwiseMax(c);
     }

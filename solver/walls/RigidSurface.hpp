@@ -36,6 +36,10 @@ public:
     int partCount() const { return static_cast<int>(mesh_.partNames.size()); }
     double triangleArea(int t) const { return area_[t]; }
     double triangleMaxEdge(int t) const { return maxEdge_[t]; }
+    // A / l_max of triangle t (the penalty stiffness alpha K A / l_max scales with it), and the
+    // largest of the surface's, m.
+    double segment(int t) const { return area_[t] / maxEdge_[t]; }
+    double maxSegment() const { return maxSegment_; }
 
     // For each part with a triangle within |distance| < radius of p, calls f(hit) once with
     // that part's closest triangle (ties: lowest triangle index). radius <= queryRadius.
@@ -160,6 +164,7 @@ private:
     // 3 per triangle / per node: on an edge of one triangle (all 0 unless rimIsModelEdge)
     std::vector<std::uint8_t> edgeOnRim_, nodeOnRim_;
     std::vector<double> area_, maxEdge_;
+    double maxSegment_ = 0.0;
     Vec3 origin_;
     double bin_ = 1.0, radius_ = 0.0;
     int nx_ = 1, ny_ = 1, nz_ = 1;

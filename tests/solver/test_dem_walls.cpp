@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <iostream>
+#include <memory>
 #include <numbers>
 #include <tuple>
 #include <omp.h>
@@ -207,25 +208,25 @@ TEST_CASE("on a penalty wall the DEM step resolves a contact as the soft constra
     const double omegaSeg = c.omegaSegment(0.5);  // the plane of 2 x 2 quads of half size 0.5
     const double v0 = 0.05, gap = 0.004, tEnd = 2.0 * gap / v0 + 0.02;
     const double zeta = p.wall.damping, e = std::exp(-std::numbers::pi * zeta / std::sqrt(1.0 - zeta * zeta));
-    auto drop = [&](double fixedStep) {
-        DemStepper dem(p, {soft});
-        dem.grains().add(Vec3(0.01, 0.02, r + gap), Vec3(0, 0, -v0), r, rho, 0);
-        dem.addWalls(sabo::test::planeSurface(Vec3::Zero(), Vec3::UnitX(), Vec3::UnitY(), 0.5, 2, "plane"));
-        dem.initialize();
-        const double outer = 4.0 * std::sqrt(0.1) / omegaSeg;  // an SPH-like outer step
-        for (double t = 0.0; t < tEnd; t += outer) fixedStep > 0.0 ? void(dem.advance(outer, int(std::ceil(outer / fixedStep)))) : void(dem.advance(outer));
-        return std::pair{dem.criticalStep(), dem.grains().v[0].z()};
+    // A grain on the plane at height z moving down at v; advance(outer, 0) sub-steps as the
+    // step rule asks, advance(outer, n) at a fixed step.
+    auto stepper = [&](double z, double v) {
+        auto dem = std::make_unique<DemStepper>(p, std::vector<GrainMaterial>{soft});
+        dem->grains().add(Vec3(0.01, 0.02, z), Vec3(0, 0, -v), r, rho, 0);
+        dem->addWalls(sabo::test::planeSurface(Vec3::Zero(), Vec3::UnitX(), Vec3::UnitY(), 0.5, 2, "plane"));
+        dem->initialize();
+        return dem;
     };
-    double step = 0.0;
-    {  // a grain on the wall: the step its contact gets
-        DemStepper dem(p, {soft});
-        dem.grains().add(Vec3(0.01, 0.02, r), Vec3::Zero(), r, rho, 0);
-        dem.addWalls(sabo::test::planeSurface(Vec3::Zero(), Vec3::UnitX(), Vec3::UnitY(), 0.5, 2, "plane"));
-        dem.initialize();
-        step = dem.criticalStep();
-    }
-    const double vNew = drop(0.0).second;
-    const double vOld = drop(0.05 * std::numbers::pi / omegaSeg).second;  // step_fraction 0.05 of the segment's t_c
+    auto drop = [&](double fixedStep) {
+        auto dem = stepper(r + gap, v0);
+        const double outer = 4.0 * std::sqrt(0.1) / omegaSeg;  // an SPH-like outer step
+        const int substeps = fixedStep > 0.0 ? int(std::ceil(outer / fixedStep)) : 0;
+        for (double t = 0.0; t < tEnd; t += outer) dem->advance(outer, substeps);
+        return dem->grains().v[0].z();
+    };
+    const double step = stepper(r, 0.0)->criticalStep();  // a grain on the wall: the step its contact gets
+    const double vNew = drop(0.0);
+    const double vOld = drop(0.05 * std::numbers::pi / omegaSeg);  // step_fraction 0.05 of the segment's t_c
     std::cout << "DEM penalty wall: step " << step << " s = " << step * omegaSeg
               << " / omega_seg (sqrt(SOFSCL) = " << std::sqrt(0.1) << "); rebound " << vNew / v0 << " v0 ("
               << vOld / v0 << " v0 at 0.05 t_c; e = " << e << ")\n";
